@@ -1,15 +1,15 @@
 #include "apps/uvms_hw/bringup.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <ostream>
 #include <poll.h>
-#include <thread>
 #include <unistd.h>
 
 #include "apps/common/cli.hpp"
 #include "apps/common/json_writer.hpp"
+#include "apps/common/periodic_timer.hpp"
+#include "apps/common/steady_clock.hpp"
 
 namespace uvms::apps {
 namespace {
@@ -19,10 +19,6 @@ using drivers::DeviceState;
 
 /// Thruster setpoints on the bench are kept low: the vehicle is out of water.
 constexpr double kMaxBenchSetpoint = 0.2;
-
-double steadyNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 /// The operator's dead-man: a line on stdin re-arms it.
 class DeadMan {
@@ -53,21 +49,17 @@ class DeadMan {
   bool eof_ = false;
 };
 
-/// Paces the loop at `rate` on the steady clock.
-class Pacer {
- public:
-  explicit Pacer(double rate)
-      : period_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-            std::chrono::duration<double>(1.0 / rate))),
-        next_(std::chrono::steady_clock::now()) {}
-  void wait() {
-    next_ += period_;
-    std::this_thread::sleep_until(next_);
-  }
+/// The loop's time and pace: the vehicle's steady clock and a timer at `rate`.
+struct Pacer {
+  explicit Pacer(double rate) : sleeper(clock), timer(clock, sleeper, 1.0 / rate) {}
+  Pacer(const Pacer&) = delete;
+  Pacer& operator=(const Pacer&) = delete;
+  void wait() noexcept { timer.waitNextTick(); }
+  double now() const noexcept { return clock.now(); }
 
- private:
-  std::chrono::steady_clock::duration period_;
-  std::chrono::steady_clock::time_point next_;
+  SteadyClock clock;
+  ClockNanosleepSleeper sleeper;
+  PeriodicTimer timer;
 };
 
 void startAll(const std::vector<Device*>& devices, double now) {
@@ -197,20 +189,20 @@ bool allOk(const std::vector<Device*>& devices) {
 
 /// Starts `devices` and runs until all are settled or `timeout` passed.
 void bringUp(const std::vector<Device*>& devices, double timeout, Pacer& pacer) {
-  const double start = steadyNow();
+  const double start = pacer.now();
   startAll(devices, start);
-  while (!allSettled(devices) && steadyNow() - start < timeout) {
+  while (!allSettled(devices) && pacer.now() - start < timeout) {
     pacer.wait();
-    updateAll(devices, steadyNow());
+    updateAll(devices, pacer.now());
   }
 }
 
 // For info requests that need a few ticks to be answered.
 void runFor(const std::vector<Device*>& devices, double seconds, Pacer& pacer) {
-  const double end = steadyNow() + seconds;
-  while (steadyNow() < end) {
+  const double end = pacer.now() + seconds;
+  while (pacer.now() < end) {
     pacer.wait();
-    updateAll(devices, steadyNow());
+    updateAll(devices, pacer.now());
   }
 }
 
@@ -282,7 +274,7 @@ int jogJoint(drivers::VehicleHardware& hw, const std::string& joint, double valu
     } else {
       command[index] = value;
     }
-    const double start = steadyNow();
+    const double start = pacer.now();
     DeadMan deadman(options.deadman, start);
     int tick = 0;
     double now = start;
@@ -302,11 +294,11 @@ int jogJoint(drivers::VehicleHardware& hw, const std::string& joint, double valu
         json.endObject();
       }
       pacer.wait();
-      now = steadyNow();
+      now = pacer.now();
     }
     if (!position) {
       device->commandVelocity(Eigen::VectorXd::Zero(n));
-      updateAll(devices, steadyNow());
+      updateAll(devices, pacer.now());
     }
   }
   json.endArray();
@@ -344,7 +336,7 @@ int spinThruster(drivers::VehicleHardware& hw, int index, double setpoint,
   Eigen::VectorXd setpoints = Eigen::VectorXd::Zero(hw.thrusters->thrusterCount());
   setpoints[index] = setpoint;
   if (hw.thrusters->health().state == DeviceState::kOk) {
-    const double start = steadyNow();
+    const double start = pacer.now();
     DeadMan deadman(options.deadman, start);
     double now = start;
     int tick = 0;
@@ -359,7 +351,7 @@ int spinThruster(drivers::VehicleHardware& hw, int index, double setpoint,
         json.endObject();
       }
       pacer.wait();
-      now = steadyNow();
+      now = pacer.now();
     }
   }
   json.endArray();
