@@ -53,9 +53,10 @@ add_custom_target(uvms_lcmtypes_python ALL DEPENDS ${python_modules})
 set(UVMS_LCM_PYTHON_DIR ${python_dir} CACHE INTERNAL "Generated Python package uvms_lcm")
 
 # Java: compiled against Debian's lcm.jar (liblcm-java) into one jar that
-# tools/lcm-spy puts on the class path.
+# tools/lcm-spy puts on the class path. javac runs on the build host, so the
+# jar is the host's even in a cross build (not looked up in the sysroot).
 find_package(Java 11 REQUIRED COMPONENTS Development)
-find_file(LCM_JAR lcm.jar PATHS /usr/share/java REQUIRED)
+find_file(LCM_JAR lcm.jar PATHS /usr/share/java REQUIRED NO_CMAKE_FIND_ROOT_PATH)
 set(java_classes ${gen_dir}/java_classes)
 set(UVMS_LCM_JAR ${gen_dir}/uvms_lcmtypes.jar CACHE INTERNAL "Jar of the generated Java types")
 add_custom_command(
