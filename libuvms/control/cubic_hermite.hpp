@@ -73,9 +73,16 @@ inline HermiteBounds cubicHermiteBounds(double p0, double v0, double p1, double 
     }
     const double discriminant = b * b - 4 * a * c;
     if (discriminant >= 0.0) {
-      const double root = std::sqrt(discriminant);
-      include_position((-b - root) / (2 * a));
-      include_position((-b + root) / (2 * a));
+      // The cancellation-free form of the roots, q / a and c / q: `a` is a
+      // sum of O(1) terms that cancel for a nearly quadratic segment and then
+      // comes out as round-off (fused multiply-adds on aarch64 give 1e-16
+      // where x86-64 gives 0), and (-b +- root) / 2a would lose the finite
+      // root in that round-off.
+      const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+      if (q != 0.0) {
+        include_position(c / q);
+        include_position(q / a);
+      }
     }
   } else if (b != 0.0) {
     include_position(-c / b);
