@@ -7,5 +7,7 @@ target_include_directories(uvms_app_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uvms_app_common PUBLIC uvms::core Threads::Threads)
 target_compile_definitions(uvms_app_common PRIVATE
   UVMS_SOURCE_CONFIG_DIR="${UVMS_SOURCE_CONFIG_DIR}"
-  UVMS_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/uvms/config")
+  UVMS_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/uvms/config"
+  UVMS_SOURCE_TREE_DIR="${PROJECT_SOURCE_DIR}/mission/trees"
+  UVMS_INSTALL_TREE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/uvms/trees")
 uvms_target_warnings(uvms_app_common)

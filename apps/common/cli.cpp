@@ -34,7 +34,9 @@ CommandLine::CommandLine(int argc, const char* const* argv,
     if (spec == arity.end()) {
       throw UsageError("unknown option " + arg);
     }
-    if (values_.count(arg) != 0) {
+    // A variadic option may be repeated (its values accumulate, as for
+    // uvms_mission --set); a fixed-arity one given twice is a mistake.
+    if (values_.count(arg) != 0 && spec->second >= 0) {
       throw UsageError("option " + arg + " given twice");
     }
     auto& out = values_[arg];

@@ -22,7 +22,8 @@ class UsageError : public std::runtime_error {
 class CommandLine {
  public:
   /// `arity` gives, per accepted option (with "--"), how many values it takes;
-  /// -1 means "all values up to the next option".
+  /// -1 means "all values up to the next option" (such an option may be
+  /// repeated; its values accumulate in order).
   CommandLine(int argc, const char* const* argv, const std::map<std::string, int>& arity);
 
   bool has(const std::string& option) const { return values_.count(option) != 0; }

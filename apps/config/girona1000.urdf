@@ -233,12 +233,15 @@
     <limit lower="0.0" upper="0.08" velocity="0.02" effort="200"/>
   </joint>
 
-  <!-- Magnet face, z out of the tool (along the wrist x axis). -->
+  <!-- Magnet face, z out of the tool (along the wrist x axis) and x along
+       the wrist z axis, which points down when the arm reaches forward: the
+       convention of the structure setpoints (libuvms/localization/setpoints.hpp),
+       whose roll about the tool axis the 4-DOF arm could not correct. -->
   <link name="eca_magnet"/>
   <joint name="eca_piston_to_magnet" type="fixed">
     <parent link="eca_piston_rod"/>
     <child link="eca_magnet"/>
-    <origin xyz="0.05 0 0" rpy="0 1.5707963267948966 0"/>
+    <origin xyz="0.05 0 0" rpy="0 -1.5707963267948966 3.141592653589793"/>
   </joint>
 
 </robot>

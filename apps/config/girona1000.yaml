@@ -1,7 +1,9 @@
 # The vehicle: which file configures each part (paths relative to this
 # file), the loop rates, and the mission inputs. `uvms_mission --set
-# KEY.PATH=VALUE` overrides any value here (and `scenario.KEY.PATH=VALUE` any
-# value of the simulator scenario) without editing files.
+# KEY.PATH=VALUE` overrides any value here without editing files, and
+# `FILE.KEY.PATH=VALUE` one of a part's file, FILE being its key under
+# `files` (force, task_priority, ...) or one of telemetry, scenario, plant
+# (docs/mission.md).
 files:
   urdf: girona1000.urdf
   model: girona1000_model.yaml
@@ -11,6 +13,8 @@ files:
   force: force.yaml
   thrusters: girona1000_thrusters.yaml
   vehicle_controller: girona1000_vehicle_controller.yaml
+  camera: camera.yaml              # the localizer's calibration of the forward camera
+  localization: localization.yaml
 
 rates:
   control: 100.0   # [Hz] DESIGN.md section 4
@@ -24,10 +28,10 @@ touch_depth: 0.10
 mission:
   feedforward_factor: 1.0   # share of the probe reaction the thrusters cancel
   contact_force: 20.0       # [N] desired probe force
+  contact_threshold: -0.15  # [m/s^2] docking impact: filtered surge derivative below this
 
 sim:
   plant: sim/girona1000_plant.yaml
   scenario: sim/default_scenario.yaml
-  camera: sim/girona1000_camera.yaml
 
 telemetry: telemetry.yaml

@@ -32,13 +32,13 @@ trajectories:
     points:
       - positions: [-1.53, 0.824, -0.72, -1.70, -1.61, 0.358]
         velocities: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-        time_from_start: 8.0
+        time_from_start: 12.0
       - positions: [-2.12, 0.370, -0.97, -1.41, -2.61, 2.035]
         velocities: [-0.05, -0.05, -0.05, 0.05, -0.05, 0.05]
-        time_from_start: 16.0
+        time_from_start: 20.0
       - positions: [-3.10, -0.05, -1.51, -1.57, -3.1, 1.9]
         velocities: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
-        time_from_start: 26.0
+        time_from_start: 30.0
 
   # ECA 5E Micro: ESTIMATES. No public data gives its stowed or working pose;
   # these are designed on our estimated kinematics (girona1000.urdf) and must
@@ -50,7 +50,11 @@ trajectories:
   #    height with the elbow bent 0.6 rad (away from the stretched-arm
   #    singularity), the docking pose the ECA end-effector task starts from;
   #  * in between, a midway waypoint moving at the average rate of the whole
-  #    motion. joint2 + joint3 + joint4 = 0 at every waypoint, so the magnet
+  #    motion.
+  #  * the folds (both arms) give their first waypoint 10-12 s: they start
+  #    from wherever the task-priority solver left the arm, up to about
+  #    3 rad from the unfolded pose, which the trajectory controller accepts
+  #    only if it is reachable within the joints' velocity limits. joint2 + joint3 + joint4 = 0 at every waypoint, so the magnet
   #    keeps facing forward. The splines peak at 0.22 rad/s (limit 0.3).
   eca_unfold:
     joints: [eca_joint1, eca_joint2, eca_joint3, eca_joint4]
@@ -69,10 +73,10 @@ trajectories:
     points:
       - positions: [0.0, -0.30, 0.60, -0.30]
         velocities: [0.0, 0.0, 0.0, 0.0]
-        time_from_start: 4.0
+        time_from_start: 10.0
       - positions: [0.0, -0.60, 1.575, -0.975]
         velocities: [0.0, -0.05, 0.1625, -0.1125]
-        time_from_start: 10.0
+        time_from_start: 16.0
       - positions: [0.0, -0.90, 2.55, -1.65]
         velocities: [0.0, 0.0, 0.0, 0.0]
-        time_from_start: 16.0
+        time_from_start: 22.0

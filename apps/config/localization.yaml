@@ -36,12 +36,30 @@ cylinder:
 # libuvms/localization/setpoints.hpp: angle [rad] from the topmost marker's
 # direction (clockwise seen from above), height [m] above that marker. The
 # pilot structure's markers sit 1.1 m apart vertically; the attach point is
-# below the top marker, the probe points around it within the Bravo's reach.
+# 0.6 m below the top marker, the six probe points a 3 x 2 grid beside it,
+# on the Bravo's side (positive angles are to port of a vehicle facing the
+# structure, where the Bravo is: 0.21 m to port of the ECA in
+# girona1000.urdf): 0.20 m and 0.41 m from the attach point around the
+# cylinder (4.5 m x 0.045 and x 0.09 rad), 0.15 m above, level with and
+# below it — within the Bravo's reach while docked.
 setpoints:
   attach: {angle: 0.0, height: -0.6}
   attach_inset: 0.02            # [m]
-  probe_inset: 0.03             # [m]
-  probes:
-    - {angle: -0.06, height: -0.45}
-    - {angle: -0.06, height: -0.75}
-    - {angle: -0.10, height: -0.60}
+  # [m] 1 cm inside the surface: contact is sure, and the touch's position
+  # tolerance (GoToCompliantPose, 3 cm from this target) stays attainable.
+  probe_inset: 0.01
+  probes:                       # in probing order: down the near column, up the far one
+    - {angle: 0.045, height: -0.45}
+    - {angle: 0.045, height: -0.60}
+    - {angle: 0.045, height: -0.75}
+    - {angle: 0.09, height: -0.75}
+    - {angle: 0.09, height: -0.60}
+    - {angle: 0.09, height: -0.45}
+
+# Mission collection (mission/runtime/localizer_config.hpp): images for at
+# least 3 s (30 frames at 10 Hz) and until the three markers are trusted;
+# failure after 45 s (the LocalizeStructure node times out at 60 s).
+collection:
+  min_duration: 3.0
+  min_trusted_markers: 3
+  max_duration: 45.0

@@ -20,6 +20,7 @@
 #include "libuvms/localization/cylinder_fit.hpp"
 #include "libuvms/localization/marker_map.hpp"
 #include "libuvms/localization/setpoints.hpp"
+#include "mission/runtime/localizer_config.hpp"
 
 namespace {
 
@@ -68,22 +69,17 @@ int run(int argc, char** argv) {
   }
 
   // Every file is read and checked before the first image is processed.
-  const uvms::drivers::CameraConfig camera =
-      uvms::drivers::loadCameraConfig(cli.value("--camera", ""));
-  const uvms::ConfigNode config = uvms::ConfigNode::loadFile(
-      cli.value("--config", uvms::apps::defaultConfigFile("localization.yaml")));
-  config.expectOnly({"detector", "marker_map", "cylinder", "setpoints"});
-  const uvms::drivers::TagDetectorConfig detector_config =
-      uvms::drivers::loadTagDetectorConfig(config["detector"]);
-  const uvms::MarkerMapConfig map_config = uvms::loadMarkerMapConfig(config["marker_map"]);
-  const uvms::CylinderFitConfig fit_config = uvms::loadCylinderFitConfig(config["cylinder"]);
-  const uvms::SetpointConfig setpoint_config = uvms::loadSetpointConfig(config["setpoints"]);
+  const uvms::mission::LocalizerConfig config = uvms::mission::loadLocalizerConfig(
+      uvms::ConfigNode::loadFile(
+          cli.value("--config", uvms::apps::defaultConfigFile("localization.yaml"))),
+      uvms::ConfigNode::loadFile(cli.value("--camera", "")));
+  const uvms::drivers::CameraConfig& camera = config.camera;
   const std::string frames_path = cli.value("--frames", "");
   const std::vector<uvms::drivers::RecordedFrame> frames =
       uvms::drivers::loadFrameRecording(frames_path);
 
-  uvms::drivers::TagDetector detector(camera.model, camera.tag_size, detector_config);
-  uvms::MarkerMap map(map_config, camera.model.body_T_camera);
+  uvms::drivers::TagDetector detector(camera.model, camera.tag_size, config.detector);
+  uvms::MarkerMap map(config.marker_map, camera.model.body_T_camera);
   std::vector<uvms::drivers::TagDetection> detections;
   std::vector<uvms::MarkerObservation> observations;
   int detected = 0;
@@ -110,7 +106,7 @@ int run(int argc, char** argv) {
   }
 
   const std::vector<uvms::MarkerEstimate> markers = map.estimates();
-  const uvms::CylinderFit fit = uvms::fitCylinder(markers, fit_config);
+  const uvms::CylinderFit fit = uvms::fitCylinder(markers, config.cylinder);
 
   uvms::apps::JsonWriter json(std::cout);
   json.beginObject();
@@ -149,7 +145,7 @@ int run(int argc, char** argv) {
     json.key("outliers");
     writeIds(json, fit.outlier_ids);
     json.endObject();
-    const uvms::StructureSetpoints setpoints = uvms::generateSetpoints(fit, setpoint_config);
+    const uvms::StructureSetpoints setpoints = uvms::generateSetpoints(fit, config.setpoints);
     json.key("attach");
     writePose(json, setpoints.attach);
     // In probing order (the stack's top, back(), first).

@@ -51,7 +51,12 @@ bool Magnet::update(double time, const Eigen::Isometry3d& face, const Vector6d& 
     const Vector6d wrench = holdingWrench(face, twist);
     event.time = time;
     event.tension = -wrench.head<3>().dot(anchor_normal_);
-    event.moment = wrench.tail<3>().norm();
+    // Only the tipping moment (about axes in the face plane) can pry the
+    // face off, pivoting on its rim; a twist about the normal is carried by
+    // the clamped face's friction (the weld's rotational spring) and turns
+    // the tool without pulling it away.
+    const Eigen::Vector3d moment = wrench.tail<3>();
+    event.moment = (moment - moment.dot(anchor_normal_) * anchor_normal_).norm();
     const MagnetStrength limits = strength();
     if (piston_position < attach_piston_ - parameters_.release_travel) {
       event.type = MagnetEventType::kReleased;

@@ -3,9 +3,10 @@
 // The ECA's permanent magnet on its piston. Extended against the steel it
 // attaches; attached, it holds the tool on the surface like a stiff weld
 // (spring-damper in every direction) until the pull on it exceeds the
-// holding force or the moment exceeds the holding moment: then it detaches
-// and the event is recorded. Tangential load beyond friction makes it slide
-// (the weld's anchor follows). Retracting the piston pulls the magnet into
+// holding force or the tipping moment (about axes in the face plane, which
+// pivots the face on its rim) exceeds the holding moment: then it detaches
+// and the event is recorded. A twist about the normal does not pry it off. Tangential load beyond
+// friction makes it slide (the weld's anchor follows). Retracting the piston pulls the magnet into
 // its housing and releases it. After a detachment the face has to leave the
 // surface (or the piston retract) before it can attach again, so a magnet
 // torn off does not snap back at once.
@@ -34,7 +35,7 @@ struct MagnetParameters {
 /// How strongly the magnet holds (scenario YAML, magnet.*).
 struct MagnetStrength {
   double holding_force = 0.0;   ///< [N] largest pull along the normal
-  double holding_moment = 0.0;  ///< [N m] largest moment about the face centre
+  double holding_moment = 0.0;  ///< [N m] largest tipping moment about the face centre
 };
 
 /// What happened to the magnet.
@@ -45,7 +46,7 @@ struct MagnetEvent {
   double time = 0.0;  ///< [s]
   MagnetEventType type = MagnetEventType::kAttached;
   double tension = 0.0;  ///< [N] pull along the outward normal (negative: pressed)
-  double moment = 0.0;   ///< [N m] magnitude of the moment about the face centre
+  double moment = 0.0;   ///< [N m] tipping moment about the face centre (in the face plane)
 };
 
 /// Name of an event type, for logs.

@@ -1,5 +1,8 @@
 #include "libuvms/force/contact_force_controller.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace uvms {
 
 ContactForceController::ContactForceController(const Model& model, const ForceConfig& config)
@@ -9,6 +12,14 @@ ContactForceController::ContactForceController(const Model& model, const ForceCo
       compensation_factor_(config.feedforward.compensation_factor),
       ft_(config.ft_processing),
       admittance_(config.admittance) {}
+
+void ContactForceController::setCompensationFactor(double factor) {
+  if (!(factor >= 0.0 && factor <= 1.0)) {
+    throw std::invalid_argument("feed-forward compensation factor " + std::to_string(factor) +
+                                " is outside [0, 1]");
+  }
+  compensation_factor_ = factor;
+}
 
 void ContactForceController::startTouch(const Wrench& desired) noexcept {
   admittance_.reset();

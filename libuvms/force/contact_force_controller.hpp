@@ -44,6 +44,12 @@ class ContactForceController {
                                    const Eigen::Isometry3d& desired_pose, double dt) noexcept;
   const ContactForceOutput& output() const noexcept { return out_; }
 
+  /// Share c of the probe reaction the feed-forward cancels, in [0, 1]
+  /// (starts at the configuration's compensation_factor; the mission sets
+  /// it per phase). Throws std::invalid_argument outside [0, 1].
+  void setCompensationFactor(double factor);
+  double compensationFactor() const noexcept { return compensation_factor_; }
+
   const FtProcessor& ftProcessor() const noexcept { return ft_; }
   const AdaptiveAdmittance& admittance() const noexcept { return admittance_; }
 

@@ -32,6 +32,10 @@ struct ContactReport {
   double force = 0.0;           ///< [N] measured contact force along the probe axis (pushing > 0)
   double desired_force = 0.0;   ///< [N]
   double position_error = 0.0;  ///< [m] probe tip to its (undeformed) target
+  /// [s] how long the force has stayed inside the admittance's tolerance
+  /// band at every control tick (0 when the last tick was outside): the tree
+  /// ticks ten times slower and would not see a short excursion.
+  double settled_time = 0.0;
 };
 
 /// What localization produced: the magnet attach pose and the probe stack.

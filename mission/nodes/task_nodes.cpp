@@ -83,7 +83,8 @@ class GoToCompliantPose final : public TimedAction {
     } else if (settled_since_ < 0.0) {
       settled_since_ = now();
     }
-    if (within && now() - settled_since_ >= *settle_time) {
+    // Both at the tree's ticks and, for the force, at every control tick.
+    if (within && now() - settled_since_ >= *settle_time && contact.settled_time >= *settle_time) {
       return finish(Status::Success);
     }
     return timedOut() ? finish(Status::Failure) : Status::Running;

@@ -1,1 +1,2 @@
-target_sources(uvms_mission PRIVATE runtime_config.cpp vehicle_runtime.cpp)
+target_sources(uvms_mission PRIVATE camera_structure_localizer.cpp localizer_config.cpp runtime_config.cpp
+                                    vehicle_runtime.cpp)

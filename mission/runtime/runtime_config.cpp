@@ -18,21 +18,33 @@ std::string resolve(const ConfigNode& node, const std::string& key) {
 
 }  // namespace
 
-RuntimeConfig loadRuntimeConfig(const ConfigNode& root) {
+const std::vector<std::string>& runtimeConfigScopes() {
+  static const std::vector<std::string> scopes{"task_priority", "controllers", "trajectories",
+                                               "force",         "thrusters",   "vehicle_controller",
+                                               "camera",        "localization"};
+  return scopes;
+}
+
+RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& overrides) {
   root.expectOnly(
       {"files", "rates", "contact_filter_cutoff", "touch_depth", "sim", "telemetry", "mission"});
   RuntimeConfig config;
   const ConfigNode files = root["files"];
   files.expectOnly({"urdf", "model", "task_priority", "controllers", "trajectories", "force",
-                    "thrusters", "vehicle_controller"});
+                    "thrusters", "vehicle_controller", "camera", "localization"});
   config.urdf = resolve(files, "urdf");
   config.model = resolve(files, "model");
-  config.task_priority = resolve(files, "task_priority");
-  config.controllers = resolve(files, "controllers");
-  config.trajectories = resolve(files, "trajectories");
-  config.force = resolve(files, "force");
-  config.thrusters = resolve(files, "thrusters");
-  config.vehicle_controller = resolve(files, "vehicle_controller");
+  const auto load = [&](const std::string& key) {
+    return overrides.loadFile(resolve(files, key), key);
+  };
+  config.task_priority = load("task_priority");
+  config.controllers = load("controllers");
+  config.trajectories = load("trajectories");
+  config.force = load("force");
+  config.thrusters = load("thrusters");
+  config.vehicle_controller = load("vehicle_controller");
+  config.camera = load("camera");
+  config.localization = load("localization");
   const ConfigNode rates = root["rates"];
   rates.expectOnly({"control", "tree"});
   config.control_rate = rates.getInRange("control", 10.0, 1000.0);

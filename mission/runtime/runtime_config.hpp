@@ -1,24 +1,33 @@
 #pragma once
 
 // The vehicle's top-level configuration (apps/config/girona1000.yaml): which
-// file configures each part, and the loop rates.
+// file configures each part, and the loop rates. The parts' YAML files are
+// parsed here, with the run's `--set` overrides applied, and handed over as
+// documents so that every loader validates the values actually used.
 
 #include <string>
+#include <vector>
 
 #include "libuvms/config/config_node.hpp"
+#include "libuvms/config/config_overrides.hpp"
 
 namespace uvms::mission {
 
-/// Paths (absolute, resolved against the YAML file's folder) and rates.
+/// The model's files (paths resolved against the YAML file's folder), the
+/// parts' parsed documents, and the rates.
 struct RuntimeConfig {
   std::string urdf;
   std::string model;
-  std::string task_priority;
-  std::string controllers;
-  std::string trajectories;
-  std::string force;
-  std::string thrusters;
-  std::string vehicle_controller;
+  ConfigNode task_priority{YAML::Node(), ""};
+  ConfigNode controllers{YAML::Node(), ""};
+  ConfigNode trajectories{YAML::Node(), ""};
+  ConfigNode force{YAML::Node(), ""};
+  ConfigNode thrusters{YAML::Node(), ""};
+  ConfigNode vehicle_controller{YAML::Node(), ""};
+  /// Structure localization (localizer_config.hpp): the camera calibration
+  /// and the localization settings.
+  ConfigNode camera{YAML::Node(), ""};
+  ConfigNode localization{YAML::Node(), ""};
   double control_rate = 100.0;  ///< [Hz]
   double tree_rate = 10.0;      ///< [Hz] must divide control_rate
   /// Cut-off of the low-pass on the surge-velocity derivative used by the
@@ -29,7 +38,14 @@ struct RuntimeConfig {
   double touch_depth = 0.05;
 };
 
-/// Reads the `runtime` keys of the vehicle YAML; throws ConfigError.
-RuntimeConfig loadRuntimeConfig(const ConfigNode& root);
+/// The `--set` scopes of the files the runtime reads (the keys of `files`
+/// other than the model's): `force.feedforward.compensation_factor=0` sets a
+/// value of the file that `files.force` names.
+const std::vector<std::string>& runtimeConfigScopes();
+
+/// Reads the vehicle YAML's `files`, `rates`, `contact_filter_cutoff` and
+/// `touch_depth` and loads the files with `overrides` applied (each file's
+/// scope is its key under `files`); throws ConfigError.
+RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& overrides = {});
 
 }  // namespace uvms::mission

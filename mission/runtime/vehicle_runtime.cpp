@@ -41,10 +41,10 @@ VehicleRuntime::VehicleRuntime(const RuntimeConfig& config, const VehicleDevices
       dt_(1.0 / config.control_rate),
       model_(buildModel(config.urdf, config.model)),
       data_(model_),
-      hierarchy_(loadTaskHierarchy(model_, config.task_priority)),
+      hierarchy_(parseTaskHierarchy(model_, config.task_priority)),
       solver_(model_, hierarchy_),
       controllers_(model_, hardware_),
-      contact_(model_, ForceConfig::loadFile(config.force)),
+      contact_(model_, ForceConfig::fromConfig(config.force)),
       vehicle_controller_(loadVehicleControllerConfig(config.vehicle_controller)),
       layout_(loadThrusterLayout(config.thrusters)),
       allocator_(layout_),
@@ -70,6 +70,8 @@ VehicleRuntime::VehicleRuntime(const RuntimeConfig& config, const VehicleDevices
   const double tau = 1.0 / (2.0 * M_PI * config.contact_filter_cutoff);
   filter_alpha_ = dt_ / (tau + dt_);
   state_.q = Eigen::VectorXd::Zero(model_.nq);
+  state_.qdot = Eigen::VectorXd::Zero(model_.nq);
+  state_.effort = Eigen::VectorXd::Zero(model_.nq);
   state_.zeta = Eigen::VectorXd::Zero(model_.nv);
   state_.thruster_setpoints = Eigen::VectorXd::Zero(allocator_.thrusterCount());
 }
@@ -121,6 +123,8 @@ void VehicleRuntime::readDevices(double now) noexcept {
     const Eigen::Index k = i < 4 ? i : i - 4;
     const drivers::JointFeedback& source = i < 4 ? eca : (i < 10 ? bravo : piston);
     const Eigen::Index index = i < 10 ? k : 0;
+    state_.qdot[i] = source.velocity[index];
+    state_.effort[i] = source.effort[index];
     hardware_.setState(hardware_joint_of_q_[static_cast<std::size_t>(i)], source.position[index],
                        source.velocity[index], source.effort[index]);
   }
@@ -141,9 +145,11 @@ void VehicleRuntime::controlTick(double now) noexcept {
   }
   forwardKinematics(model_, data_, state_.vehicle_pose, state_.q);
 
-  const ContactForceOutput& contact =
-      contact_.update(data_, devices_.ft.sample().wrench, touch_target_, dt_);
+  state_.ft_raw = devices_.ft.sample().wrench;
+  const ContactForceOutput& contact = contact_.update(data_, state_.ft_raw, touch_target_, dt_);
   state_.contact_force = contact.contact.tip[2];
+  settled_time_ =
+      touching_ && contact.admittance.force_within_tolerance ? settled_time_ + dt_ : 0.0;
   if (touching_) {
     // The compliant frame's own velocity as feed-forward: without it the
     // force loop is stable only while TP gain * k_env / K_S * dt < 2
@@ -166,9 +172,8 @@ void VehicleRuntime::controlTick(double now) noexcept {
   VehicleControlInput input;
   input.velocity_setpoint = state_.zeta.head<6>();
   input.velocity = state_.vehicle_velocity;
-  state_.feedforward_wrench =
-      touching_ ? Eigen::Matrix<double, 6, 1>(feedforward_factor_ * contact.feedforward)
-                : Eigen::Matrix<double, 6, 1>::Zero();
+  state_.feedforward_wrench = touching_ ? Eigen::Matrix<double, 6, 1>(contact.feedforward)
+                                        : Eigen::Matrix<double, 6, 1>::Zero();
   input.feedforward_wrench = state_.feedforward_wrench;
   vehicle_controller_.update(input, dt_);
   allocator_.allocate(vehicle_controller_.wrench(), allocation_);
@@ -378,6 +383,7 @@ ContactReport VehicleRuntime::contactReport() const {
   report.active = touching_;
   report.force = state_.contact_force;
   report.desired_force = desired_force_;
+  report.settled_time = settled_time_;
   report.position_error =
       (data_.oMf[model_.roleFrame("probe_tip")].translation() -
        (touch_target_ * Eigen::Translation3d(0.0, 0.0, -config_.touch_depth)).translation())
@@ -393,7 +399,7 @@ void VehicleRuntime::endContact() {
 }
 
 void VehicleRuntime::setFeedForwardFactor(double factor) {
-  feedforward_factor_ = factor;
+  contact_.setCompensationFactor(factor);
 }
 
 void VehicleRuntime::startLocalization() {

@@ -48,8 +48,11 @@ struct TickState {
   TickStatus status = TickStatus::kOk;
   Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();
   Eigen::Matrix<double, 6, 1> vehicle_velocity = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::VectorXd q;     ///< joint positions (Model q order)
-  Eigen::VectorXd zeta;  ///< TP output
+  Eigen::VectorXd q;       ///< joint positions (Model q order) [rad, m]
+  Eigen::VectorXd qdot;    ///< measured joint velocities (same order)
+  Eigen::VectorXd effort;  ///< measured joint efforts [N m, N] (same order)
+  Eigen::VectorXd zeta;    ///< TP output
+  Eigen::Matrix<double, 6, 1> ft_raw = Eigen::Matrix<double, 6, 1>::Zero();  ///< FT reading
   Eigen::Matrix<double, 6, 1> body_wrench = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> feedforward_wrench = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::VectorXd thruster_setpoints;
@@ -76,6 +79,11 @@ class VehicleRuntime final : public Robot {
 
   const TickState& state() const noexcept { return state_; }
   const Model& model() const noexcept { return model_; }
+  /// Kinematics at the last tick's measured configuration (tool poses).
+  const Data& data() const noexcept { return data_; }
+  const VehicleController& vehicleController() const noexcept { return vehicle_controller_; }
+  /// The target of the active compliant touch (valid while state().touching).
+  const Eigen::Isometry3d& touchTarget() const noexcept { return touch_target_; }
   const TaskPrioritySolver& solver() const noexcept { return solver_; }
   const ContactForceController& contactForce() const noexcept { return contact_; }
   double controlPeriod() const noexcept { return dt_; }
@@ -146,7 +154,7 @@ class VehicleRuntime final : public Robot {
   Eigen::Isometry3d touch_target_ = Eigen::Isometry3d::Identity();
   double desired_force_ = 0.0;
   bool touching_ = false;
-  double feedforward_factor_ = 1.0;
+  double settled_time_ = 0.0;  // [s] force within tolerance at every tick of the touch
   Eigen::Matrix<double, 6, 1> velocity_feedforward_ = Eigen::Matrix<double, 6, 1>::Zero();
 
   double previous_surge_ = 0.0;
@@ -154,7 +162,7 @@ class VehicleRuntime final : public Robot {
   double filter_alpha_ = 1.0;
 
   StructureFix fix_;
-  std::string phase_ = "start";
+  std::string phase_;  // empty until the tree sets the first phase
   int probe_point_ = 0;
   TickState state_;
 };

@@ -9,6 +9,7 @@ trees:
     ports:
       feedforward_factor: {type: double, default: 1.0}
       contact_force: {type: double, default: 20.0}
+      contact_threshold: {type: double, default: -0.15}
     root:
       type: Sequence
       name: mission
@@ -31,6 +32,9 @@ trees:
               children:
                 - {type: SetPhase, ports: {phase: approach}}
                 - {type: SubTree, tree: UnfoldArms}
+                # The vehicle follows the ECA end-effector task from here:
+                # the station-keeping position task would pin it in place.
+                - {type: SwitchTasks, ports: {disable: auv_position}}
                 - type: GoToPose
                   name: approach_structure
                   ports: {task: eca_ee_pose, target: "{attach}", offset: [0, 0, -0.6],
@@ -39,7 +43,9 @@ trees:
         - type: Fallback
           name: dock
           children:
-            - {type: SubTree, tree: Docking, ports: {attach: "{attach}", docked: "{docked}"}}
+            - type: SubTree
+              tree: Docking
+              ports: {attach: "{attach}", docked: "{docked}", contact_threshold: "{contact_threshold}"}
             - {type: ForceFailure, children: [{type: SubTree, tree: Abort}]}
         - type: Fallback
           name: probe

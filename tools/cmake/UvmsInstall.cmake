@@ -11,6 +11,8 @@ foreach(dir libuvms drivers mission)
     FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/apps/config/ DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms/config)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/mission/trees/ DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms/trees
+  FILES_MATCHING PATTERN "*.yaml")
 
 set(uvms_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/uvms)
 install(EXPORT uvmsTargets NAMESPACE uvms:: DESTINATION ${uvms_cmake_dir})

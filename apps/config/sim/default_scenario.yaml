@@ -15,18 +15,19 @@ initial_state:
   vehicle:
     position: [0.0, -0.1, 2.2]
     rpy: [0.0, 0.0, 1.5707963267948966]
-  # The arms folded (the plant's trim configuration).
+  # The arms folded: the first waypoints of girona1000_trajectories.yaml's
+  # eca_unfold and bravo_unfold (their folded poses).
   joints:
     eca_joint1: 0.0
-    eca_joint2: 0.0
-    eca_joint3: 2.5
-    eca_joint4: -1.0
-    bravo_joint1: 0.0
-    bravo_joint2: 1.57
-    bravo_joint3: -1.56
-    bravo_joint4: 0.0
-    bravo_joint5: -3.14
-    bravo_joint6: 0.0
+    eca_joint2: -0.90
+    eca_joint3: 2.55
+    eca_joint4: -1.65
+    bravo_joint1: -3.10
+    bravo_joint2: -0.05
+    bravo_joint3: -1.51
+    bravo_joint4: -1.57
+    bravo_joint5: -3.1
+    bravo_joint6: 1.9
     eca_piston: 0.0
 
 structure:
@@ -45,13 +46,21 @@ structure:
     - {id: 122, angle: -1.5707963267948966, height: 0.6, size: 0.15}
     - {id: 176, angle: -1.702768149011583, height: -0.5, size: 0.15}
 
-# [m/s] NED. ESTIMATE of a calm harbour.
-current: [0.05, 0.02, 0.0]
+# [m/s] NED. ESTIMATE of a calm harbour. Docked, the vehicle hangs on its
+# magnet in thrust mode and the drag of a beam current acts 1.4 m from it:
+# 0.05 m/s makes about 5 N m of tipping moment, most of the magnet's 6 N m
+# (below), so the mission's envelope is a current of about 0.03 m/s.
+current: [0.02, 0.0, 0.0]
 
 noise:
   navigation:
-    position: 0.01           # [m] ESTIMATE (filtered DVL/INS navigation)
-    orientation: 0.0017      # [rad] ESTIMATE (0.1 deg)
+    # White noise of the navigation filter's output. ESTIMATES: a DVL/INS
+    # filter's error is mostly slow drift, its sample-to-sample noise small;
+    # more than a few mm (at the probe, 1.3 m from base_link, 0.5 mrad is
+    # 0.7 mm) would shake the docked arm against the steel, which the real
+    # system does not.
+    position: 0.002          # [m]
+    orientation: 0.0005      # [rad]
     linear_velocity: 0.0015  # [m/s] [SCN] dvl noise velocity
     angular_velocity: 0.00001745  # [rad/s] [SCN] ins noise angular_velocity
   ft_sensor:
@@ -60,7 +69,10 @@ noise:
     bias: [1.5, -0.8, 2.0, 0.02, -0.03, 0.01]  # [N, N m] ESTIMATE, removed by a tare
   joints:
     position: 0.0001  # [rad or m] ESTIMATE (encoder resolution)
-    velocity: 0.001   # [rad/s or m/s] ESTIMATE
+    # [rad/s or m/s] ESTIMATE, below the Bravo's stopped-velocity tolerance
+    # of 0.001 rad/s (girona1000_controllers.yaml, from the reference's
+    # ros_control.yaml), which the real arm's reported velocity must meet at rest.
+    velocity: 0.0002
 
 camera:
   # Gray levels of the scene and ESTIMATES of coastal water: contrast halves

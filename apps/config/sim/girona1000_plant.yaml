@@ -21,20 +21,20 @@ integration:
   step: 0.001
 
 vehicle:
-  # The arms folded, where the vehicle is trimmed to float level. Bravo: [PM]
-  # fold_up. ECA: ESTIMATE of its stowed pose (upper arm forward, forearm
-  # folded back under it). Piston retracted.
+  # The arms folded, where the vehicle is trimmed to float level: the folded
+  # poses of apps/config/girona1000_trajectories.yaml (Bravo: [PM] fold_up;
+  # ECA: ESTIMATE of its stowed pose). Piston retracted.
   trim_configuration:
     eca_joint1: 0.0
-    eca_joint2: 0.0
-    eca_joint3: 2.5
-    eca_joint4: -1.0
-    bravo_joint1: 0.0
-    bravo_joint2: 1.57
-    bravo_joint3: -1.56
-    bravo_joint4: 0.0
-    bravo_joint5: -3.14
-    bravo_joint6: 0.0
+    eca_joint2: -0.90
+    eca_joint3: 2.55
+    eca_joint4: -1.65
+    bravo_joint1: -3.10
+    bravo_joint2: -0.05
+    bravo_joint3: -1.51
+    bravo_joint4: -1.57
+    bravo_joint5: -3.1
+    bravo_joint6: 1.9
     eca_piston: 0.0
   # [N] buoyancy minus weight: slightly positive, so that a vehicle that loses
   # power surfaces. ESTIMATE (about 0.25 % of the ~2000 N weight); [CV]
@@ -102,8 +102,11 @@ magnet:
   normal_stiffness: 20000.0      # [N/m] contact and weld, with the ECA's structure
   tangential_stiffness: 20000.0  # [N/m]
   rotational_stiffness: 500.0    # [N m/rad]
-  linear_damping: 200.0          # [N s/m]
-  angular_damping: 10.0          # [N m s/rad]
+  # [N s/m], [N m s/rad]: the clamped face on steel dissipates through
+  # friction and the squeezed water film; with less, a docked vehicle rocks
+  # on its magnet at a few Hz whenever the Bravo touches the structure.
+  linear_damping: 1000.0
+  angular_damping: 10.0
   friction: 0.4                  # magnet face on steel
 
 ft_sensor:

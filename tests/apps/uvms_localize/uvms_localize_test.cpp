@@ -194,12 +194,12 @@ TEST_F(UvmsLocalizeTest, LocalizesARenderedDive) {
   EXPECT_GT(variance, 0.0);
   EXPECT_LT(std::sqrt(variance), 0.03);
 
-  // apps/config/localization.yaml: attach at (0, -0.6) 2 cm in, three probes 3 cm in.
+  // apps/config/localization.yaml: attach at (0, -0.6) 2 cm in, six probes 1 cm in.
   expectOnReducedSurface(json["attach"], structure, 0.02, 3.6);
-  ASSERT_EQ(json["probes"].size(), 3u);
-  const double heights[] = {-0.45, -0.75, -0.60};
-  for (std::size_t i = 0; i < 3; ++i) {
-    expectOnReducedSurface(json["probes"][i], structure, 0.03, 3.0 - heights[i]);
+  ASSERT_EQ(json["probes"].size(), 6u);
+  const double heights[] = {-0.45, -0.60, -0.75, -0.75, -0.60, -0.45};
+  for (std::size_t i = 0; i < 6; ++i) {
+    expectOnReducedSurface(json["probes"][i], structure, 0.01, 3.0 - heights[i]);
   }
 }
 

@@ -88,6 +88,18 @@ TEST_F(MagnetTest, HoldsBelowTheHoldingMomentAndDetachesAbove) {
   EXPECT_NEAR(event_.moment, 12.5, 1e-9);
 }
 
+// A twist about the normal (the wall's x axis) turns the face without
+// prying it off: 12.5 N m of it, beyond the 10 N m holding moment, holds.
+TEST_F(MagnetTest, ATwistAboutTheNormalDoesNotDetach) {
+  attach();
+  Eigen::Isometry3d twisted = faceAt(0.001);
+  twisted.linear() = Eigen::AngleAxisd(12.5 / p_.rotational_stiffness, Eigen::Vector3d::UnitX()) *
+                     twisted.linear();
+  EXPECT_NEAR(magnet_.holdingWrench(twisted, Vector6d::Zero()).tail<3>().norm(), 12.5, 1e-9);
+  EXPECT_FALSE(update(twisted));
+  EXPECT_TRUE(magnet_.attached());
+}
+
 TEST_F(MagnetTest, WeakeningScalesTheLimits) {
   attach();
   magnet_.setStrengthFactor(0.5);

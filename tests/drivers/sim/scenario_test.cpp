@@ -91,10 +91,10 @@ TEST(Scenario, BadFilesNameFileLineAndKey) {
   expectError("  radius: 4.5", "  radius: -4.5", "structure.radius", "range");
   expectError("{id: 122,", "{id: 91,", "structure.markers[1].id", "duplicate marker id 91");
   expectError("{id: 176,", "{id: 600,", "structure.markers[2].id", "range");
-  expectError("    eca_joint2: 0.0", "    eca_joint2: 3.0", "eca_joint2", "range");
+  expectError("    eca_joint2: -0.90", "    eca_joint2: 3.0", "eca_joint2", "range");
   expectError("    eca_piston: 0.0\n", "    eca_pistn: 0.0\n", "initial_state.joints",
               "unknown key 'eca_pistn'");
-  expectError("current: [0.05, 0.02, 0.0]", "current: [0.05, 0.02]", "current", "3");
+  expectError("current: [0.02, 0.0, 0.0]", "current: [0.02, 0.0]", "current", "3");
   expectError("  holding_force: 250.0", "  holding_force: lots", "magnet.holding_force", "number");
   expectError("faults: []", "faults: [{type: meteor, start: 1.0}]", "faults[0].type",
               "unknown fault type 'meteor'");

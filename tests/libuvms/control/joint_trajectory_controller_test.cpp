@@ -164,7 +164,7 @@ TEST_F(JointTrajectoryControllerTest, PreemptionContinuesWithoutAJump) {
   EXPECT_LT((v_new - v_old).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(jtc.status().goal_id, first + 1);
   EXPECT_EQ(jtc.status().state, TrajectoryState::kExecuting);
-  run(27.0);
+  run(31.0);  // the fold's last waypoint is at 30 s
   EXPECT_EQ(jtc.status().state, TrajectoryState::kSucceeded);
   EXPECT_LT(
       (measured() - trajectories.at("bravo_fold").points.back().positions).cwiseAbs().maxCoeff(),

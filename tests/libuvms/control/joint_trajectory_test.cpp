@@ -89,9 +89,11 @@ TEST(PredefinedTrajectories, BravoFollowsTheReferenceWaypointsAtHalfSpeed) {
   EXPECT_EQ(fold.points[1].positions, middle);
   EXPECT_EQ(fold.points[2].positions, folded_ours);
   EXPECT_EQ(fold.points[1].velocities, vec({-0.1, -0.1, -0.1, 0.1, -0.1, 0.1}) / 2);
-  EXPECT_DOUBLE_EQ(fold.points[0].time_from_start, 2 * 4.0);
-  EXPECT_DOUBLE_EQ(fold.points[1].time_from_start, 2 * 8.0);
-  EXPECT_DOUBLE_EQ(fold.points[2].time_from_start, 2 * 13.0);
+  // Half speed, and 4 s more to reach the first waypoint from wherever the
+  // task-priority solver left the arm.
+  EXPECT_DOUBLE_EQ(fold.points[0].time_from_start, 2 * 4.0 + 4.0);
+  EXPECT_DOUBLE_EQ(fold.points[1].time_from_start, 2 * 8.0 + 4.0);
+  EXPECT_DOUBLE_EQ(fold.points[2].time_from_start, 2 * 13.0 + 4.0);
 }
 
 TEST(PredefinedTrajectories, EcaFoldAndUnfoldAreConsistentAndStayUnderTheHull) {

@@ -1,5 +1,6 @@
 #include "libuvms/force/contact_force_controller.hpp"
 
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,33 @@ TEST_F(ContactForceControllerTest, PressingGivesTheReactionFeedforwardInTheBodyF
   const Eigen::Vector3d reaction_moment = (tip().translation() - magnet).cross(-F);
   EXPECT_LT((out.attachment_load.tail<3>() - 0.5 * reaction_moment).norm(), 1e-6);
   EXPECT_LT((out.attachment_load.head<3>() + 0.5 * F).norm(), 1e-6);
+}
+
+TEST_F(ContactForceControllerTest, TheMissionsFactorReplacesTheConfiguredOne) {
+  ASSERT_EQ(config_.feedforward.compensation_factor, 1.0);
+  ContactForceController controller(model_, config_);
+  controller.setCompensationFactor(0.0);
+  EXPECT_EQ(controller.compensationFactor(), 0.0);
+  controller.requestTare();
+  for (int i = 0; i < config_.ft_processing.tare_samples; ++i) {
+    controller.update(data_, reading({0, 0, 0}), tip(), kDt);
+  }
+  controller.startTouch((Wrench() << 0, 0, 15, 0, 0, 0).finished());
+  const Eigen::Vector3d F = 15.0 * tip().linear().col(2);
+  ContactForceOutput out;
+  for (int i = 0; i < 100; ++i) {
+    out = controller.update(data_, reading(-F), tip(), kDt);
+  }
+  ASSERT_TRUE(out.admittance.in_contact);
+  EXPECT_EQ(out.feedforward, Wrench::Zero());
+  // Uncompensated, the magnet carries the whole reaction (the detachment the
+  // paper's feed-forward prevents).
+  const Eigen::Vector3d magnet = data_.oMf[model_.roleFrame("magnet")].translation();
+  EXPECT_LT((out.attachment_load.tail<3>() - (tip().translation() - magnet).cross(-F)).norm(),
+            1e-3);
+  EXPECT_THROW(controller.setCompensationFactor(1.5), std::invalid_argument);
+  EXPECT_THROW(controller.setCompensationFactor(std::nan("")), std::invalid_argument);
+  EXPECT_EQ(controller.compensationFactor(), 0.0);
 }
 
 TEST_F(ContactForceControllerTest, TickAllocatesNothing) {

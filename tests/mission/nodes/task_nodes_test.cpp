@@ -71,6 +71,7 @@ TEST(GoToCompliantPose, SucceedsAfterSettlingAndEndsTheTouch) {
   EXPECT_DOUBLE_EQ(h.robot.contact.desired_force, 20.0);
   h.robot.contact.force = 19.0;
   h.robot.contact.position_error = 0.01;
+  h.robot.contact.settled_time = 1.0;
   EXPECT_EQ(h.tick(), Status::Running);  // within since t = 0.2
   EXPECT_EQ(h.tick(), Status::Running);  // 0.1 s settled
   h.robot.contact.force = 25.0;          // out of band: the settle timer restarts
@@ -82,6 +83,23 @@ TEST(GoToCompliantPose, SucceedsAfterSettlingAndEndsTheTouch) {
   EXPECT_EQ(h.robot.contacts_ended, 0);
   EXPECT_EQ(h.tick(), Status::Success);  // 0.3 >= 0.25
   EXPECT_EQ(h.robot.contacts_ended, 1);
+}
+
+// In band at every tree tick, but the control loop saw the force leave the
+// band 0.1 s ago: not settled until the control-rate time reaches 0.25 s too.
+TEST(GoToCompliantPose, AnExcursionBetweenTreeTicksRestartsTheSettling) {
+  Harness h(singleNodeTree(std::string("{type: GoToCompliantPose, ports: {target: ") + kTargetPose +
+                           ", force: 20, force_tolerance: 2, position_tolerance: 0.03, "
+                           "settle_time: 0.25}}"));
+  EXPECT_EQ(h.tick(), Status::Running);
+  h.robot.contact.force = 20.0;
+  h.robot.contact.position_error = 0.01;
+  for (int i = 0; i < 5; ++i) {
+    h.robot.contact.settled_time = 0.1;
+    EXPECT_EQ(h.tick(), Status::Running) << i;
+  }
+  h.robot.contact.settled_time = 0.3;
+  EXPECT_EQ(h.tick(), Status::Success);
 }
 
 TEST(GoToCompliantPose, HaltEndsTheTouch) {

@@ -1,0 +1,394 @@
+// uvms_mission: the vehicle binary. Runs the CP-survey behaviour tree over
+// the control stack (DESIGN.md section 4), on the built-in simulator in
+// lock-step: each control tick reads the devices, controls, publishes
+// telemetry, and the world then moves by one period; the tree ticks every
+// control_rate / tree_rate control ticks.
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <thread>
+
+#include "apps/common/cli.hpp"
+#include "apps/common/config_paths.hpp"
+#include "apps/common/periodic_timer.hpp"
+#include "apps/common/realtime_policy.hpp"
+#include "apps/common/steady_clock.hpp"
+#include "apps/telemetry/bt_telemetry_observer.hpp"
+#include "apps/telemetry/telemetry_config.hpp"
+#include "apps/telemetry/telemetry_publisher.hpp"
+#include "apps/uvms_mission/mission_monitor.hpp"
+#include "apps/uvms_mission/mission_summary.hpp"
+#include "apps/uvms_mission/mission_telemetry.hpp"
+#include "drivers/sim/plant_parameters.hpp"
+#include "drivers/sim/scenario.hpp"
+#include "drivers/sim/simulator.hpp"
+#include "libuvms/config/config_overrides.hpp"
+#include "mission/bt/tree.hpp"
+#include "mission/nodes/mission_nodes.hpp"
+#include "mission/runtime/camera_structure_localizer.hpp"
+#include "mission/runtime/runtime_config.hpp"
+#include "mission/runtime/vehicle_runtime.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: uvms_mission --sim [--config FILE] [--tree FILE] [--scenario FILE] [--seed N]\n"
+    "                    [--set KEY.PATH=VALUE ...] [--summary FILE] [--log FILE]\n"
+    "                    [--max-time S] [--realtime [--rt-priority N] [--rt-cpus LIST]\n"
+    "                    [--rt-lock-memory]] [--quiet] [--help]\n"
+    "\n"
+    "Runs the cathodic-protection survey: localize the structure, approach, dock with\n"
+    "the magnet, probe every point with the force-controlled Bravo, undock, surface.\n"
+    "Progress (phase, probe point, mission time) is printed as it happens, the summary\n"
+    "at the end. Telemetry goes out over LCM and into the mission log (telemetry.yaml).\n"
+    "\n"
+    "  --sim              run on the built-in simulator, in lock-step, as fast as the\n"
+    "                     machine allows (required: this build has no navigation driver\n"
+    "                     for the vehicle, see docs/deployment.md)\n"
+    "  --config FILE      vehicle configuration (default: girona1000.yaml of the\n"
+    "                     configuration directory, $UVMS_CONFIG_DIR)\n"
+    "  --tree FILE        behaviour tree (default: cp_survey.yaml of the tree\n"
+    "                     directory, $UVMS_TREE_DIR)\n"
+    "  --scenario FILE    simulator scenario (default: the configuration's sim.scenario)\n"
+    "  --seed N           the scenario's random seed (noise, rendering)\n"
+    "  --set K.PATH=V     override a value without editing files (repeatable; V is YAML).\n"
+    "                     K.PATH is a key path of the vehicle configuration, e.g.\n"
+    "                     mission.feedforward_factor=0, or starts with a file's scope:\n"
+    "                     force, task_priority, controllers, trajectories, thrusters,\n"
+    "                     vehicle_controller, camera, localization (keys of `files`),\n"
+    "                     telemetry, scenario, plant; e.g. scenario.current=[0.1,0,0]\n"
+    "  --summary FILE     write the end-of-mission summary as JSON (docs/mission.md)\n"
+    "  --log FILE         the mission log (default: next free name in telemetry.yaml's\n"
+    "                     log directory); must not exist\n"
+    "  --max-time S       give up after S seconds of mission time (default 1800): the\n"
+    "                     tree is halted and the mission fails\n"
+    "  --realtime         pace the simulation to the wall clock with the vehicle's\n"
+    "                     periodic timer; overruns are counted and reported\n"
+    "  --rt-priority N    SCHED_FIFO priority of the control thread (with --realtime)\n"
+    "  --rt-cpus LIST     CPU affinity, e.g. 2 or 2,3 (with --realtime)\n"
+    "  --rt-lock-memory   mlockall the process (with --realtime)\n"
+    "  --quiet            no progress lines, only the summary\n"
+    "\n"
+    "Exit status: 0 the mission succeeded; 1 it failed (the vehicle was sent to the\n"
+    "surface and the log is complete); 2 a usage or configuration error.\n";
+
+constexpr int kMissionFailed = 1;
+constexpr int kBadInput = 2;
+
+// The depth at which the vehicle counts as surfaced [m]: the Surface node
+// of cp_survey.yaml ends within its 0.3 m tolerance of 0.5 m.
+constexpr double kSurfacedDepth = 1.0;
+// [s] how long a vehicle left with its thrusters off is followed as it
+// floats up (5 N of net buoyancy lift it at about 6 cm/s).
+constexpr double kFloatUpTime = 600.0;
+
+std::string resolveAgainst(const std::string& file, const std::string& base_file) {
+  if (!file.empty() && file.front() == '/') {
+    return file;
+  }
+  const std::size_t slash = base_file.find_last_of('/');
+  return slash == std::string::npos ? file : base_file.substr(0, slash + 1) + file;
+}
+
+double wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Options {
+  std::string config_path;
+  std::string tree_path;
+  std::optional<std::string> scenario_path;
+  std::optional<long long> seed;
+  std::vector<std::string> overrides;
+  std::optional<std::string> summary_path;
+  std::optional<std::string> log_path;
+  double max_time = 1800.0;
+  bool realtime = false;
+  uvms::apps::RealtimePolicy realtime_policy;
+  bool quiet = false;
+};
+
+Options parseOptions(const uvms::apps::CommandLine& cli) {
+  using uvms::apps::UsageError;
+  if (!cli.positional().empty()) {
+    throw UsageError("unexpected argument '" + cli.positional().front() + "'");
+  }
+  if (!cli.has("--sim")) {
+    throw UsageError(
+        "--sim is required: this build has no navigation driver, so the vehicle mode "
+        "cannot run (docs/deployment.md)");
+  }
+  Options options;
+  options.config_path = cli.value("--config", uvms::apps::defaultConfigFile("girona1000.yaml"));
+  options.tree_path = cli.value("--tree", uvms::apps::defaultTreeFile("cp_survey.yaml"));
+  if (cli.has("--scenario")) {
+    options.scenario_path = cli.value("--scenario", "");
+  }
+  if (cli.has("--seed")) {
+    const double seed = uvms::apps::parseNumber(cli.value("--seed", ""), "--seed");
+    if (seed < 0 || seed != static_cast<double>(static_cast<long long>(seed))) {
+      throw UsageError("--seed must be a non-negative integer");
+    }
+    options.seed = static_cast<long long>(seed);
+  }
+  options.overrides = cli.values("--set");
+  if (cli.has("--summary")) {
+    options.summary_path = cli.value("--summary", "");
+  }
+  if (cli.has("--log")) {
+    options.log_path = cli.value("--log", "");
+  }
+  options.max_time = uvms::apps::parseNumber(cli.value("--max-time", "1800"), "--max-time");
+  if (options.max_time <= 0.0) {
+    throw UsageError("--max-time must be positive");
+  }
+  options.realtime = cli.has("--realtime");
+  const bool rt_options =
+      cli.has("--rt-priority") || cli.has("--rt-cpus") || cli.has("--rt-lock-memory");
+  if (rt_options && !options.realtime) {
+    throw UsageError("--rt-priority, --rt-cpus and --rt-lock-memory need --realtime");
+  }
+  options.realtime_policy = uvms::apps::parseRealtimePolicy(
+      cli.value("--rt-priority", "0"), cli.value("--rt-cpus", ""), cli.has("--rt-lock-memory"));
+  options.quiet = cli.has("--quiet");
+  return options;
+}
+
+std::vector<std::string> overrideScopes() {
+  std::vector<std::string> scopes = uvms::mission::runtimeConfigScopes();
+  scopes.insert(scopes.end(), {"telemetry", "scenario", "plant"});
+  return scopes;
+}
+
+uvms::drivers::sim::Scenario loadScenario(const Options& options,
+                                          const uvms::ConfigOverrides& overrides,
+                                          const std::string& default_path, const uvms::Model& model,
+                                          const uvms::drivers::sim::PlantParameters& plant,
+                                          std::string& path) {
+  path = options.scenario_path.value_or(default_path);
+  uvms::ConfigNode scenario = overrides.loadFile(path, "scenario");
+  if (options.seed) {
+    // The node shares its data with `scenario`: this sets the document's seed.
+    YAML::Node root = scenario.yaml();
+    root["seed"] = *options.seed;
+  }
+  return uvms::drivers::sim::loadScenario(scenario, model, plant);
+}
+
+int run(int argc, char** argv) {
+  const uvms::apps::CommandLine cli(argc, argv,
+                                    {{"--sim", 0},
+                                     {"--config", 1},
+                                     {"--tree", 1},
+                                     {"--scenario", 1},
+                                     {"--seed", 1},
+                                     {"--set", -1},
+                                     {"--summary", 1},
+                                     {"--log", 1},
+                                     {"--max-time", 1},
+                                     {"--realtime", 0},
+                                     {"--rt-priority", 1},
+                                     {"--rt-cpus", 1},
+                                     {"--rt-lock-memory", 0},
+                                     {"--quiet", 0},
+                                     {"--help", 0}});
+  if (cli.has("--help")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const Options options = parseOptions(cli);
+  std::ostream* progress = options.quiet ? nullptr : &std::cout;
+
+  // Everything is read and validated before anything starts.
+  const uvms::ConfigOverrides overrides(options.overrides, overrideScopes());
+  const uvms::ConfigNode config = overrides.loadFile(options.config_path, "");
+  const uvms::mission::RuntimeConfig runtime_config =
+      uvms::mission::loadRuntimeConfig(config, overrides);
+  const uvms::ConfigNode mission_inputs = config["mission"];
+  mission_inputs.expectOnly({"feedforward_factor", "contact_force", "contact_threshold"});
+  const double feedforward_factor = mission_inputs.getInRange("feedforward_factor", 0.0, 1.0);
+  const double contact_force = mission_inputs.getInRange("contact_force", 1.0, 100.0);
+  const double contact_threshold = mission_inputs.getInRange("contact_threshold", -10.0, -1e-3);
+  const uvms::ConfigNode sim_files = config["sim"];
+  sim_files.expectOnly({"plant", "scenario"});
+
+  const uvms::ConfigNode telemetry_file = overrides.loadFile(
+      resolveAgainst(config.get<std::string>("telemetry"), options.config_path), "telemetry");
+  telemetry_file.expectOnly({"telemetry"});
+  uvms::TelemetryLogLocation log_location;
+  uvms::TelemetryConfig telemetry_config =
+      uvms::loadTelemetryConfig(telemetry_file["telemetry"], &log_location);
+
+  // The simulated plant has its own model: the "true" robot.
+  const uvms::Model plant_model = uvms::buildModel(runtime_config.urdf, runtime_config.model);
+  const uvms::drivers::sim::PlantParameters plant = uvms::drivers::sim::loadPlantParameters(
+      overrides.loadFile(resolveAgainst(sim_files.get<std::string>("plant"), options.config_path),
+                         "plant"),
+      plant_model);
+  std::string scenario_path;
+  const uvms::drivers::sim::Scenario scenario =
+      loadScenario(options, overrides,
+                   resolveAgainst(sim_files.get<std::string>("scenario"), options.config_path),
+                   plant_model, plant, scenario_path);
+  const uvms::mission::LocalizerConfig localizer_config =
+      uvms::mission::loadLocalizerConfig(runtime_config.localization, runtime_config.camera);
+  if (const auto unused = overrides.unused(); !unused.empty()) {
+    throw uvms::ConfigError("--set '" + unused.front() +
+                            "': no file of this run has that scope or key");
+  }
+
+  uvms::drivers::sim::Simulator sim(plant_model, plant, scenario);
+  uvms::mission::CameraStructureLocalizer localizer(
+      localizer_config,
+      [&sim](uvms::drivers::CameraFrame& frame) { return sim.camera().tryGrab(frame); });
+  const uvms::mission::VehicleDevices devices{sim.ecaArm(),    sim.bravoArm(),    sim.piston(),
+                                              sim.thrusters(), sim.forceTorque(), sim.navigation()};
+  uvms::mission::VehicleRuntime runtime(runtime_config, devices, localizer);
+
+  uvms::bt::NodeFactory factory;
+  uvms::mission::registerMissionNodes(factory, runtime);
+  const std::unique_ptr<uvms::bt::Tree> tree =
+      uvms::bt::loadTree(options.tree_path, factory, sim.clock());
+  tree->blackboard().set("feedforward_factor", feedforward_factor);
+  tree->blackboard().set("contact_force", contact_force);
+  tree->blackboard().set("contact_threshold", contact_threshold);
+
+  telemetry_config.log_path = options.log_path.value_or(uvms::nextLogPath(log_location));
+  uvms::TelemetryPublisher publisher(telemetry_config);
+  const std::string log_path = std::filesystem::absolute(publisher.logPath()).string();
+  uvms::BtTelemetryObserver bt_telemetry(publisher);
+  tree->addObserver(bt_telemetry);
+  uvms::apps::MissionTelemetry telemetry(publisher, runtime, localizer, contact_threshold);
+  const uvms::AdmittanceParams& admittance = runtime.contactForce().admittance().params();
+  uvms::apps::MissionMonitor monitor(admittance.force_tolerance, /*settle_window=*/1.0, progress);
+  tree->addObserver(monitor);
+  if (progress != nullptr) {
+    *progress << "uvms_mission: scenario " << scenario_path << " (seed " << scenario.seed
+              << "), tree " << options.tree_path << "\nlog: " << log_path << std::endl;
+  }
+
+  std::optional<uvms::apps::SteadyClock> wall;
+  std::optional<uvms::apps::ClockNanosleepSleeper> sleeper;
+  std::optional<uvms::apps::PeriodicTimer> timer;
+  if (options.realtime) {
+    uvms::apps::applyRealtimePolicy(options.realtime_policy);
+    wall.emplace();
+    sleeper.emplace(*wall);
+    timer.emplace(*wall, *sleeper, runtime.controlPeriod());
+  }
+
+  const double wall_start = wallSeconds();
+  const double dt = runtime.controlPeriod();
+  const long ticks_per_tree = std::lround(runtime_config.control_rate / runtime_config.tree_rate);
+  runtime.start(sim.clock().now());
+  uvms::bt::Status status = uvms::bt::Status::Running;
+  std::size_t magnet_events_seen = 0;
+  bool timed_out = false;
+  for (long tick = 0; status == uvms::bt::Status::Running; ++tick) {
+    if (timer) {
+      timer->waitNextTick();
+    }
+    const double now = sim.clock().now();
+    runtime.controlTick(now);
+    const uvms::mission::TickState& state = runtime.state();
+    localizer.recordPose(now, state.vehicle_pose);
+    telemetry.publishTick(now);
+    uvms::apps::MonitorTick monitor_tick;
+    monitor_tick.time = now;
+    monitor_tick.phase = runtime.phase();
+    monitor_tick.probe_point = runtime.probePoint();
+    monitor_tick.touching = state.touching;
+    monitor_tick.force = state.contact_force;
+    monitor_tick.desired_force = runtime.contactReport().desired_force;
+    monitor_tick.fault = state.status == uvms::mission::TickStatus::kOk
+                             ? nullptr
+                             : uvms::mission::toString(state.status);
+    monitor.recordTick(monitor_tick);
+    if (tick % ticks_per_tree == 0) {
+      status = tree->tick();
+      telemetry.publishLocalization(now);
+      monitor.setPlannedProbePoints(static_cast<int>(runtime.structureFix().probes.size()));
+    }
+    for (; magnet_events_seen < sim.magnetEvents().size(); ++magnet_events_seen) {
+      const auto& event = sim.magnetEvents()[magnet_events_seen];
+      monitor.recordMagnetEvent(event.time, uvms::drivers::sim::toString(event.type), event.tension,
+                                event.moment);
+    }
+    for (; !monitor.events().empty(); monitor.events().pop_front()) {
+      const auto& event = monitor.events().front();
+      publisher.publishMissionEvent(event.time, event.kind, runtime.phase(), runtime.probePoint(),
+                                    event.text);
+    }
+    if (status == uvms::bt::Status::Running && now >= options.max_time) {
+      tree->halt();
+      timed_out = true;
+      status = uvms::bt::Status::Failure;
+    }
+    sim.step(dt);
+  }
+  runtime.stop();
+  // A mission that ended below the surface (time limit, or a recovery that
+  // could not finish its ascent) leaves the thrusters off: the vehicle is
+  // trimmed positively buoyant and floats up, the fail-safe of the vehicle.
+  if (sim.plant().state().position.z() > kSurfacedDepth) {
+    if (progress != nullptr) {
+      *progress << "thrusters off: the vehicle floats up" << std::endl;
+    }
+    const double give_up = sim.clock().now() + kFloatUpTime;
+    while (sim.plant().state().position.z() > kSurfacedDepth && sim.clock().now() < give_up) {
+      sim.step(dt);
+    }
+  }
+  const double end_time = sim.clock().now();
+
+  uvms::apps::MissionSummary& summary = monitor.finish(end_time);
+  summary.outcome = status == uvms::bt::Status::Success ? "succeeded" : "failed";
+  if (timed_out) {
+    summary.reason = "mission time limit of " + std::to_string(options.max_time) + " s reached";
+  } else if (status != uvms::bt::Status::Success) {
+    summary.reason =
+        summary.recovered ? "a phase failed and the recovery ran" : "the mission tree failed";
+  }
+  summary.wall_time = wallSeconds() - wall_start;
+  summary.final_depth = sim.plant().state().position.z();
+  summary.surfaced = summary.final_depth <= kSurfacedDepth;
+  summary.scenario = scenario_path;
+  summary.seed = static_cast<long long>(scenario.seed);
+  if (timer) {
+    summary.overruns = static_cast<long>(timer->overruns());
+    summary.worst_lateness = timer->worstLateness();
+  }
+  publisher.publishMissionEvent(
+      end_time,
+      status == uvms::bt::Status::Success ? uvms::MissionEventKind::kInfo
+                                          : uvms::MissionEventKind::kAbort,
+      runtime.phase(), runtime.probePoint(), "mission " + summary.outcome);
+  publisher.stop();
+  summary.log_path = log_path;
+  uvms::apps::printSummary(summary, std::cout);
+  if (options.summary_path) {
+    std::ofstream out(*options.summary_path);
+    uvms::apps::writeSummaryJson(summary, out);
+    if (!out) {
+      throw std::runtime_error("cannot write the summary to '" + *options.summary_path + "'");
+    }
+  }
+  return status == uvms::bt::Status::Success ? 0 : kMissionFailed;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const uvms::apps::UsageError& e) {
+    std::cerr << "uvms_mission: " << e.what() << "\n\n" << kUsage;
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "uvms_mission: " << e.what() << '\n';
+    return kBadInput;
+  }
+}

@@ -1,0 +1,208 @@
+#include "apps/uvms_mission/mission_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+
+#include "mission/bt/node.hpp"
+
+namespace uvms::apps {
+
+MissionMonitor::MissionMonitor(double force_tolerance, double settle_window, std::ostream* progress)
+    : force_tolerance_(force_tolerance), settle_window_(settle_window), progress_(progress) {}
+
+void MissionMonitor::emit(double time, MissionEventKind kind, std::string text) {
+  if (progress_ != nullptr) {
+    *progress_ << '[' << std::fixed << std::setprecision(1) << std::setw(7) << time << " s] "
+               << text << std::endl;
+  }
+  events_.push_back({time, kind, std::move(text)});
+}
+
+ProbePointRecord& MissionMonitor::point(int index) {
+  while (static_cast<int>(summary_.probe_points.size()) < index) {
+    ProbePointRecord record;
+    record.index = static_cast<int>(summary_.probe_points.size()) + 1;
+    record.force_tolerance = force_tolerance_;
+    summary_.probe_points.push_back(record);
+  }
+  return summary_.probe_points[static_cast<std::size_t>(index - 1)];
+}
+
+void MissionMonitor::enterPhase(std::string_view phase, double time) {
+  if (!summary_.phases.empty()) {
+    PhaseRecord& open = summary_.phases.back();
+    open.duration = time - open.start;
+  }
+  const std::string failed_phase = phase_;
+  phase_ = phase;
+  summary_.phases.push_back({phase_, time, 0.0});
+  emit(time, MissionEventKind::kPhaseStarted, "phase " + phase_);
+  if (phase_ == "abort" && !summary_.recovered) {
+    summary_.recovered = true;
+    std::ostringstream text;
+    text << "phase " << failed_phase << " failed";
+    if (!last_failed_leaf_.empty()) {
+      text << ": " << last_failed_leaf_ << " failed at " << std::fixed << std::setprecision(1)
+           << last_failure_time_ << " s";
+    }
+    summary_.abort_cause = text.str();
+    emit(time, MissionEventKind::kAbort, summary_.abort_cause);
+  }
+}
+
+void MissionMonitor::recordTick(const MonitorTick& tick) {
+  last_time_ = tick.time;
+  if (tick.phase != phase_ && !tick.phase.empty()) {
+    enterPhase(tick.phase, tick.time);
+  }
+  if (tick.probe_point != probe_point_) {
+    probe_point_ = tick.probe_point;
+    if (probe_point_ > 0) {
+      point(probe_point_);
+      std::ostringstream text;
+      text << "probe point " << probe_point_ << " of " << summary_.probe_points_planned;
+      emit(tick.time, MissionEventKind::kInfo, text.str());
+    }
+  }
+  if (tick.fault != nullptr) {
+    if (summary_.tick_faults == 0) {
+      summary_.first_fault = std::string(tick.fault) + " at " + std::to_string(tick.time) + " s";
+      emit(tick.time, MissionEventKind::kError,
+           "control tick held the vehicle: " + std::string(tick.fault));
+    }
+    ++summary_.tick_faults;
+  }
+
+  if (tick.touching && !touching_ && probe_point_ > 0) {
+    touching_ = true;
+    touch_point_ = probe_point_;
+    tracking_ = false;
+    window_.clear();
+    ProbePointRecord& record = point(touch_point_);
+    squared_error_sum_ = record.rms_error * record.rms_error * record.samples;
+    ++record.attempts;
+    record.desired_force = tick.desired_force;
+  } else if (!tick.touching && touching_) {
+    closeTouch();
+  }
+  if (!touching_) {
+    return;
+  }
+  ProbePointRecord& record = point(touch_point_);
+  record.peak_force = std::max(record.peak_force, tick.force);
+  const double error = tick.force - tick.desired_force;
+  // The error is tracked from the first entry into the band: before it, the
+  // probe is still travelling to the surface and the force rising, which
+  // says how far the pre-touch pose was, not how well force is controlled.
+  tracking_ = tracking_ || std::abs(error) <= force_tolerance_;
+  if (tracking_) {
+    ++record.samples;
+    squared_error_sum_ += error * error;
+    record.rms_error = std::sqrt(squared_error_sum_ / record.samples);
+  }
+  window_.emplace_back(tick.time, tick.force);
+  while (!window_.empty() && window_.front().first < tick.time - settle_window_ + 1e-9) {
+    window_.pop_front();
+  }
+}
+
+void MissionMonitor::closeTouch() {
+  touching_ = false;
+  if (window_.empty()) {
+    return;
+  }
+  ProbePointRecord& record = point(touch_point_);
+  double sum = 0.0;
+  record.settled_min = window_.front().second;
+  record.settled_max = window_.front().second;
+  for (const auto& [time, force] : window_) {
+    sum += force;
+    record.settled_min = std::min(record.settled_min, force);
+    record.settled_max = std::max(record.settled_max, force);
+  }
+  record.settled_mean = sum / static_cast<double>(window_.size());
+  record.within_band = record.settled_min >= record.desired_force - force_tolerance_ &&
+                       record.settled_max <= record.desired_force + force_tolerance_;
+}
+
+void MissionMonitor::recordMagnetEvent(double time, std::string type, double tension,
+                                       double moment) {
+  MagnetRecord record{time, std::move(type), phase_, probe_point_, tension, moment};
+  const bool detached = record.type.rfind("detached", 0) == 0;
+  if (detached) {
+    ++summary_.detachments;
+  }
+  std::ostringstream text;
+  text << "magnet " << record.type << " (tension " << std::setprecision(3) << tension
+       << " N, moment " << moment << " N m)";
+  emit(time,
+       detached                    ? MissionEventKind::kDetached
+       : record.type == "attached" ? MissionEventKind::kAttached
+                                   : MissionEventKind::kInfo,
+       text.str());
+  summary_.magnet_events.push_back(std::move(record));
+}
+
+void MissionMonitor::addError(std::string message) {
+  emit(last_time_, MissionEventKind::kError, message);
+  summary_.errors.push_back(std::move(message));
+}
+
+void MissionMonitor::statusChanged(const bt::StatusChange& event) noexcept {
+  if (event.node == nullptr || event.halted) {
+    return;
+  }
+  const std::string& type = event.node->type();
+  try {
+    if (event.current == bt::Status::Failure && event.node->childCount() == 0) {
+      last_failed_leaf_ = event.node->path();
+      last_failure_time_ = event.time;
+    }
+    if (type == "GoToCompliantPose" && probe_point_ > 0) {
+      if (event.current == bt::Status::Success) {
+        ProbePointRecord& record = point(probe_point_);
+        if (!record.probed) {
+          record.probed = true;
+          record.probed_time = event.time;
+          emit(event.time, MissionEventKind::kPointProbed,
+               "probe point " + std::to_string(probe_point_) + " probed");
+        }
+      } else if (event.current == bt::Status::Failure) {
+        emit(event.time, MissionEventKind::kRetry,
+             "touch of probe point " + std::to_string(probe_point_) + " failed");
+      }
+    } else if (type == "MagnetContactDetected" && event.current == bt::Status::Success) {
+      emit(event.time, MissionEventKind::kContactDetected, "magnet contact detected");
+    } else if (type == "IsAttached" && event.current == bt::Status::Failure) {
+      emit(event.time, MissionEventKind::kWarning, "the vehicle is no longer attached");
+    }
+  } catch (...) {
+    // Bookkeeping must not break the tree's tick: a failed allocation here
+    // loses a progress line, never the mission.
+  }
+}
+
+void MissionMonitor::runtimeError(const bt::RuntimeErrorEvent& event) noexcept {
+  try {
+    const std::string where = event.node != nullptr ? event.node->path() + ": " : "";
+    summary_.errors.push_back(where + std::string(event.message));
+  } catch (...) {
+    // As in statusChanged: losing a message must not stop the tree.
+  }
+}
+
+MissionSummary& MissionMonitor::finish(double time) {
+  if (touching_) {
+    closeTouch();
+  }
+  if (!summary_.phases.empty()) {
+    summary_.phases.back().duration = time - summary_.phases.back().start;
+  }
+  summary_.mission_time = time;
+  return summary_;
+}
+
+}  // namespace uvms::apps

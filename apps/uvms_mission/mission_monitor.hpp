@@ -1,0 +1,95 @@
+#pragma once
+
+// Follows a running mission for the person watching it and for the summary:
+// the phase and probe point (from the runtime's bookkeeping), the contact
+// force of every touch (per control tick), which touches succeeded (the
+// tree's GoToCompliantPose results), magnet events, held ticks and BT
+// errors. It prints progress lines as they happen and assembles the
+// MissionSummary at the end.
+
+#include <cstdint>
+#include <deque>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "apps/telemetry/telemetry_samples.hpp"
+#include "apps/uvms_mission/mission_summary.hpp"
+#include "mission/bt/observer.hpp"
+
+namespace uvms::apps {
+
+/// What the monitor reads from one control tick.
+struct MonitorTick {
+  double time = 0.0;
+  std::string_view phase;
+  int probe_point = 0;  ///< 1-based, 0 before the first
+  bool touching = false;
+  double force = 0.0;          ///< [N] along the probe axis
+  double desired_force = 0.0;  ///< [N]
+  /// Why the tick held the vehicle; nullptr when it commanded motion.
+  const char* fault = nullptr;
+};
+
+/// Mission progress, per-point force statistics and events of one run.
+class MissionMonitor final : public bt::Observer {
+ public:
+  /// `force_tolerance` [N] is the band the summary judges the settled force
+  /// against, `settle_window` [s] the span it is judged over (the compliant
+  /// touch's settle time). Progress lines go to `progress` unless null.
+  MissionMonitor(double force_tolerance, double settle_window, std::ostream* progress);
+
+  /// Every control tick, after the control step.
+  void recordTick(const MonitorTick& tick);
+  /// A magnet attachment or detachment at `time`.
+  void recordMagnetEvent(double time, std::string type, double tension, double moment);
+  /// How many probe points the localization planned.
+  void setPlannedProbePoints(int count) noexcept { summary_.probe_points_planned = count; }
+  void addError(std::string message);
+
+  void statusChanged(const bt::StatusChange& event) noexcept override;
+  void runtimeError(const bt::RuntimeErrorEvent& event) noexcept override;
+
+  /// Closes the open phase and touch at `time` and returns the summary (the
+  /// caller fills outcome, depth, log path and timing).
+  MissionSummary& finish(double time);
+
+  const MissionSummary& summary() const noexcept { return summary_; }
+  /// A mission event, for the caller to publish (the mission log).
+  struct Event {
+    double time;
+    MissionEventKind kind;
+    std::string text;
+  };
+  /// Events not yet taken; the caller pops them.
+  std::deque<Event>& events() noexcept { return events_; }
+
+ private:
+  void enterPhase(std::string_view phase, double time);
+  void closeTouch();
+  ProbePointRecord& point(int index);
+  void emit(double time, MissionEventKind kind, std::string text);
+
+  double force_tolerance_;
+  double settle_window_;
+  std::ostream* progress_;
+  MissionSummary summary_;
+  std::deque<Event> events_;
+
+  std::string phase_;
+  int probe_point_ = 0;
+  // The leaf that failed last: when the recovery starts, it is why.
+  std::string last_failed_leaf_;
+  double last_failure_time_ = 0.0;
+  double last_time_ = 0.0;
+  // The touch in progress: its point, and the (time, force) samples of the
+  // settle window.
+  bool touching_ = false;
+  int touch_point_ = 0;
+  bool tracking_ = false;  // the force has reached the band once in this touch
+  double squared_error_sum_ = 0.0;
+  std::deque<std::pair<double, double>> window_;
+};
+
+}  // namespace uvms::apps

@@ -1,0 +1,128 @@
+#include "apps/uvms_mission/mission_summary.hpp"
+
+#include <iomanip>
+#include <ostream>
+
+#include "apps/common/json_writer.hpp"
+
+namespace uvms::apps {
+
+void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
+  JsonWriter json(out);
+  json.beginObject();
+  json.key("outcome").value(s.outcome);
+  json.key("reason").value(s.reason);
+  json.key("mission_time").value(s.mission_time);
+  json.key("wall_time").value(s.wall_time);
+  json.key("recovered").value(s.recovered);
+  json.key("abort_cause").value(s.abort_cause);
+  json.key("surfaced").value(s.surfaced);
+  json.key("final_depth").value(s.final_depth);
+  json.key("scenario").value(s.scenario);
+  json.key("seed").value(static_cast<double>(s.seed));
+  json.key("phases").beginArray();
+  for (const PhaseRecord& phase : s.phases) {
+    json.beginObject();
+    json.key("name").value(phase.name);
+    json.key("start").value(phase.start);
+    json.key("duration").value(phase.duration);
+    json.endObject();
+  }
+  json.endArray();
+  json.key("probe_points_planned").value(s.probe_points_planned);
+  json.key("probe_points").beginArray();
+  for (const ProbePointRecord& p : s.probe_points) {
+    json.beginObject();
+    json.key("index").value(p.index);
+    json.key("attempts").value(p.attempts);
+    json.key("probed").value(p.probed);
+    json.key("probed_time").value(p.probed_time);
+    json.key("desired_force").value(p.desired_force);
+    json.key("force_tolerance").value(p.force_tolerance);
+    json.key("samples").value(p.samples);
+    json.key("rms_error").value(p.rms_error);
+    json.key("peak_force").value(p.peak_force);
+    json.key("settled_mean").value(p.settled_mean);
+    json.key("settled_min").value(p.settled_min);
+    json.key("settled_max").value(p.settled_max);
+    json.key("within_band").value(p.within_band);
+    json.endObject();
+  }
+  json.endArray();
+  json.key("detachments").value(s.detachments);
+  json.key("magnet_events").beginArray();
+  for (const MagnetRecord& m : s.magnet_events) {
+    json.beginObject();
+    json.key("time").value(m.time);
+    json.key("type").value(m.type);
+    json.key("phase").value(m.phase);
+    json.key("probe_point").value(m.probe_point);
+    json.key("tension").value(m.tension);
+    json.key("moment").value(m.moment);
+    json.endObject();
+  }
+  json.endArray();
+  json.key("tick_faults").value(s.tick_faults);
+  json.key("first_fault").value(s.first_fault);
+  json.key("errors").value(s.errors);
+  json.key("overruns").value(static_cast<double>(s.overruns));
+  json.key("worst_lateness").value(s.worst_lateness);
+  json.key("log_path").value(s.log_path);
+  json.endObject();
+  out << '\n';
+}
+
+void printSummary(const MissionSummary& s, std::ostream& out) {
+  const auto flags = out.flags();
+  out << std::fixed << std::setprecision(1);
+  out << "\n=== mission summary ===\n";
+  out << "phases:\n";
+  for (const PhaseRecord& phase : s.phases) {
+    out << "  " << std::left << std::setw(10) << phase.name << std::right << " from "
+        << std::setw(7) << phase.start << " s  for " << std::setw(6) << phase.duration << " s\n";
+  }
+  out << "probe points: " << s.probe_points.size() << " of " << s.probe_points_planned
+      << " visited\n";
+  for (const ProbePointRecord& p : s.probe_points) {
+    out << "  #" << p.index << (p.probed ? "  probed " : "  NOT probed ") << std::setprecision(2)
+        << "settled " << p.settled_mean << " N [" << p.settled_min << ", " << p.settled_max
+        << "] (desired " << p.desired_force << " +- " << p.force_tolerance << ")"
+        << (p.within_band ? " in band" : " OUT OF BAND") << ", rms error " << p.rms_error
+        << " N, peak " << p.peak_force << " N, " << p.attempts << " touch(es)\n"
+        << std::setprecision(1);
+  }
+  out << "magnet: " << s.detachments << " detachment(s)\n";
+  for (const MagnetRecord& m : s.magnet_events) {
+    out << "  " << std::setw(7) << m.time << " s  " << m.type << " during " << m.phase;
+    if (m.probe_point > 0) {
+      out << " (point " << m.probe_point << ")";
+    }
+    out << std::setprecision(2) << ", tension " << m.tension << " N, moment " << m.moment
+        << " N m\n"
+        << std::setprecision(1);
+  }
+  if (s.tick_faults > 0) {
+    out << "control: " << s.tick_faults << " tick(s) held the vehicle; first: " << s.first_fault
+        << '\n';
+  }
+  for (const std::string& error : s.errors) {
+    out << "error: " << error << '\n';
+  }
+  out << "mission time " << s.mission_time << " s (" << s.wall_time << " s real), final depth "
+      << std::setprecision(2) << s.final_depth << " m" << (s.surfaced ? " (surfaced)" : "") << '\n';
+  if (s.overruns > 0 || s.worst_lateness > 0.0) {
+    out << "overruns: " << s.overruns << ", worst lateness " << s.worst_lateness * 1e3 << " ms\n";
+  }
+  out << "outcome: " << s.outcome;
+  if (!s.reason.empty()) {
+    out << " (" << s.reason << ")";
+  }
+  out << '\n';
+  if (s.recovered) {
+    out << "recovery: " << s.abort_cause << '\n';
+  }
+  out << "log: " << s.log_path << '\n';
+  out.flags(flags);
+}
+
+}  // namespace uvms::apps

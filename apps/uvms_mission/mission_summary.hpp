@@ -1,0 +1,80 @@
+#pragma once
+
+// The end-of-mission summary of uvms_mission: what a person reads at the end
+// of a run and what `--summary FILE` writes as JSON for the campaign tool and
+// the e2e tests. The JSON schema is documented in docs/mission.md; every
+// figure in it is computed by MissionMonitor from the run itself.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace uvms::apps {
+
+/// One mission phase (SetPhase) and how long it ran [s].
+struct PhaseRecord {
+  std::string name;
+  double start = 0.0;
+  double duration = 0.0;
+};
+
+/// Contact-force statistics of one probe point. The "settled" figures are
+/// over the last `settle_window` seconds of the point's last touch: the
+/// window in which GoToCompliantPose decides the touch is done.
+struct ProbePointRecord {
+  int index = 0;             ///< 1-based, in probing order
+  int attempts = 0;          ///< touches begun
+  bool probed = false;       ///< a touch reached pose and force within tolerance
+  double probed_time = 0.0;  ///< [s] mission time it did
+  double desired_force = 0.0;
+  double force_tolerance = 0.0;
+  int samples = 0;            ///< control ticks in contact, all touches
+  double rms_error = 0.0;     ///< [N] of force - desired over those ticks
+  double peak_force = 0.0;    ///< [N]
+  double settled_mean = 0.0;  ///< [N]
+  double settled_min = 0.0;   ///< [N]
+  double settled_max = 0.0;   ///< [N]
+  bool within_band = false;   ///< settled_min and settled_max inside desired +- tolerance
+};
+
+/// A magnet attachment or detachment (simulator ground truth).
+struct MagnetRecord {
+  double time = 0.0;
+  std::string type;  ///< "attached", "detached (force)", "detached (moment)", "released"
+  std::string phase;
+  int probe_point = 0;
+  double tension = 0.0;  ///< [N]
+  double moment = 0.0;   ///< [N m]
+};
+
+/// Everything the summary reports.
+struct MissionSummary {
+  std::string outcome = "failed";  ///< "succeeded" or "failed"
+  std::string reason;              ///< why it failed (empty on success)
+  double mission_time = 0.0;       ///< [s] on the mission clock
+  double wall_time = 0.0;          ///< [s] real time the run took
+  bool recovered = false;          ///< the Abort recovery ran
+  std::string abort_cause;         ///< the failed phase and leaf that started it
+  bool surfaced = false;
+  double final_depth = 0.0;  ///< [m]
+  std::vector<PhaseRecord> phases;
+  std::vector<ProbePointRecord> probe_points;
+  int probe_points_planned = 0;
+  std::vector<MagnetRecord> magnet_events;
+  int detachments = 0;
+  int tick_faults = 0;  ///< control ticks that held the vehicle (NaN, device fault)
+  std::string first_fault;
+  std::vector<std::string> errors;  ///< BT runtime errors and failure messages
+  std::string log_path;
+  long overruns = 0;            ///< control-period overruns (vehicle clock)
+  double worst_lateness = 0.0;  ///< [s]
+  std::string scenario;
+  long long seed = 0;
+};
+
+/// Writes the summary as one JSON object (docs/mission.md).
+void writeSummaryJson(const MissionSummary& summary, std::ostream& out);
+/// Prints it for a person: phases, probe points, magnet events, outcome.
+void printSummary(const MissionSummary& summary, std::ostream& out);
+
+}  // namespace uvms::apps

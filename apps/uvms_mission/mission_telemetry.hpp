@@ -1,0 +1,43 @@
+#pragma once
+
+// What uvms_mission publishes over LCM and writes to the mission log, taken
+// from the vehicle runtime after every control tick (the publisher's rate
+// groups decide which samples go out) and from the localizer after every
+// processed frame and fit.
+
+#include <cstdint>
+
+#include "apps/telemetry/telemetry_publisher.hpp"
+#include "mission/runtime/camera_structure_localizer.hpp"
+#include "mission/runtime/vehicle_runtime.hpp"
+
+namespace uvms::apps {
+
+/// Fills the telemetry samples from the runtime and the localizer.
+class MissionTelemetry {
+ public:
+  /// `publisher`, `runtime` and `localizer` must outlive this object.
+  /// `contact_threshold` [m/s^2] is the docking detector's threshold shown
+  /// beside its signal (the Docking tree's contact_threshold).
+  MissionTelemetry(TelemetryPublisher& publisher, const mission::VehicleRuntime& runtime,
+                   const mission::CameraStructureLocalizer& localizer, double contact_threshold);
+
+  /// After each control tick at `now` [s]. Allocation-free.
+  void publishTick(double now) noexcept;
+  /// After each tree tick: new detections and fits of the localizer.
+  void publishLocalization(double now) noexcept;
+
+ private:
+  TelemetryPublisher& publisher_;
+  const mission::VehicleRuntime& runtime_;
+  const mission::CameraStructureLocalizer& localizer_;
+  double contact_threshold_;
+  int magnet_frame_;
+  int probe_frame_;
+  std::uint64_t frames_seen_ = 0;
+  std::uint64_t fits_seen_ = 0;
+  JointStateSample joints_;
+  TaskStatusSample tasks_;
+};
+
+}  // namespace uvms::apps

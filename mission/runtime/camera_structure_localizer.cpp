@@ -1,0 +1,103 @@
+#include "mission/runtime/camera_structure_localizer.hpp"
+
+#include <sstream>
+#include <utility>
+
+namespace uvms::mission {
+namespace {
+
+// Navigation comes at the control rate (100 Hz): 4 s of it covers the
+// latency of any frame still worth using. A gap of 0.5 s is a navigation
+// dropout, across which a pose must not be interpolated.
+constexpr std::size_t kPoseHistoryCapacity = 400;
+constexpr double kPoseHistoryMaxGap = 0.5;
+
+}  // namespace
+
+CameraStructureLocalizer::CameraStructureLocalizer(const LocalizerConfig& config,
+                                                   FrameSource frames)
+    : config_(config),
+      frames_(std::move(frames)),
+      detector_(config.camera.model, config.camera.tag_size, config.detector),
+      map_(config.marker_map, config.camera.model.body_T_camera),
+      history_(kPoseHistoryCapacity, kPoseHistoryMaxGap) {}
+
+void CameraStructureLocalizer::recordPose(double stamp,
+                                          const Eigen::Isometry3d& world_T_body) noexcept {
+  history_.push(stamp, world_T_body);
+}
+
+void CameraStructureLocalizer::start(double now) {
+  map_.clear();
+  start_time_ = now;
+  running_ = true;
+  frames_processed_ = 0;
+  fits_attempted_ = 0;
+  detections_total_ = 0;
+  accepted_total_ = 0;
+  latest_markers_.clear();
+  fit_ = CylinderFit{};
+}
+
+void CameraStructureLocalizer::processFrame(const drivers::CameraFrame& frame) {
+  detector_.detect(frame.image, detections_);
+  observations_.clear();
+  for (const drivers::TagDetection& detection : detections_) {
+    observations_.push_back(drivers::toObservation(detection));
+  }
+  const MarkerMapUpdate update = map_.add(frame.stamp, history_, observations_);
+  ++frames_processed_;
+  detections_total_ += static_cast<int>(detections_.size());
+  accepted_total_ += update.accepted;
+  latest_markers_.clear();
+  Eigen::Isometry3d world_T_body;
+  if (update.pose_valid && history_.poseAt(frame.stamp, world_T_body)) {
+    const Eigen::Isometry3d world_T_camera = world_T_body * config_.camera.model.body_T_camera;
+    for (const drivers::TagDetection& detection : detections_) {
+      latest_markers_.push_back(
+          {detection.id, world_T_camera * detection.camera_T_marker.translation()});
+    }
+  }
+}
+
+Progress CameraStructureLocalizer::fail(StructureFix& fix, const std::string& reason) {
+  running_ = false;
+  fix = StructureFix{};
+  std::ostringstream text;
+  text << reason << " (" << frames_processed_ << " frames, " << detections_total_ << " detections, "
+       << accepted_total_ << " accepted, " << map_.trustedCount() << " trusted markers)";
+  fix.failure = text.str();
+  return Progress::kFailed;
+}
+
+Progress CameraStructureLocalizer::poll(double now, StructureFix& fix) {
+  if (!running_) {
+    return fail(fix, "localization was not started");
+  }
+  if (frames_(frame_) && frame_.stamp >= start_time_) {
+    processFrame(frame_);
+  }
+  const double elapsed = now - start_time_;
+  const CollectionConfig& collection = config_.collection;
+  if (elapsed >= collection.min_duration && map_.trustedCount() >= collection.min_trusted_markers) {
+    ++fits_attempted_;
+    fit_ = fitCylinder(map_.estimates(), config_.cylinder);
+    if (fit_.ok()) {
+      const StructureSetpoints setpoints = generateSetpoints(fit_, config_.setpoints);
+      running_ = false;
+      fix.attach = setpoints.attach;
+      fix.probes = setpoints.probes;
+      fix.failure.clear();
+      return Progress::kSucceeded;
+    }
+  }
+  if (elapsed >= collection.max_duration) {
+    return fail(fix, fits_attempted_ > 0
+                         ? "no acceptable cylinder fit: " + fit_.message
+                         : "too few trusted markers for a fit (need " +
+                               std::to_string(collection.min_trusted_markers) + ")");
+  }
+  return Progress::kRunning;
+}
+
+}  // namespace uvms::mission

@@ -1,0 +1,80 @@
+#pragma once
+
+// The StructureLocalizer over a camera: each frame's AprilTags are detected
+// (libapriltag), put in NED with the vehicle pose at the frame's exposure
+// time (PoseHistory), accumulated per marker (MarkerMap), and once enough
+// markers are trusted the cylinder is fitted (Ceres) and the attach and
+// probe setpoints generated. Everything runs in poll(), on the caller's
+// thread, one frame per call: the simulator's lock-step keeps runs
+// reproducible that way, and a vehicle frame source may do its grabbing on
+// a worker thread and hand over finished frames.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "drivers/interfaces/camera_device.hpp"
+#include "drivers/vision/tag_detector.hpp"
+#include "libuvms/localization/cylinder_fit.hpp"
+#include "libuvms/localization/marker_map.hpp"
+#include "libuvms/localization/pose_history.hpp"
+#include "mission/runtime/localizer_config.hpp"
+#include "mission/runtime/structure_localizer.hpp"
+
+namespace uvms::mission {
+
+/// A marker of the latest processed frame, in NED.
+struct DetectedMarker {
+  int id = -1;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m] tag centre
+};
+
+/// Camera-based localization of the structure (LocalizeStructure's robot side).
+class CameraStructureLocalizer final : public StructureLocalizer {
+ public:
+  /// Returns the newest frame not handed out yet, without waiting; false
+  /// when there is none.
+  using FrameSource = std::function<bool(drivers::CameraFrame&)>;
+
+  /// Throws std::invalid_argument on a bad camera or detector configuration.
+  CameraStructureLocalizer(const LocalizerConfig& config, FrameSource frames);
+
+  /// Records the vehicle pose at `stamp` [s] (every control tick), so that
+  /// images are placed with the pose of their exposure. Allocation-free.
+  void recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept;
+
+  void start(double now) override;
+  Progress poll(double now, StructureFix& fix) override;
+
+  /// Frames processed since start() and the markers of the latest one
+  /// (for telemetry: a change of the count is a new frame).
+  std::uint64_t framesProcessed() const noexcept { return frames_processed_; }
+  const std::vector<DetectedMarker>& latestMarkers() const noexcept { return latest_markers_; }
+  /// Fits attempted since start() and the latest one.
+  std::uint64_t fitsAttempted() const noexcept { return fits_attempted_; }
+  const CylinderFit& latestFit() const noexcept { return fit_; }
+
+ private:
+  void processFrame(const drivers::CameraFrame& frame);
+  Progress fail(StructureFix& fix, const std::string& reason);
+
+  LocalizerConfig config_;
+  FrameSource frames_;
+  drivers::TagDetector detector_;
+  MarkerMap map_;
+  PoseHistory history_;
+
+  double start_time_ = 0.0;
+  bool running_ = false;
+  drivers::CameraFrame frame_;
+  std::vector<drivers::TagDetection> detections_;
+  std::vector<MarkerObservation> observations_;
+  std::vector<DetectedMarker> latest_markers_;
+  std::uint64_t frames_processed_ = 0;
+  std::uint64_t fits_attempted_ = 0;
+  int detections_total_ = 0;
+  int accepted_total_ = 0;
+  CylinderFit fit_;
+};
+
+}  // namespace uvms::mission

@@ -1,0 +1,2 @@
+uvms_gtest(mission_monitor_test SOURCES mission_monitor_test.cpp DEPS uvms_mission_app)
+uvms_gtest(mission_summary_test SOURCES mission_summary_test.cpp DEPS uvms_mission_app)

@@ -1,0 +1,149 @@
+#include "apps/uvms_mission/mission_monitor.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+namespace uvms::apps {
+namespace {
+
+constexpr double kTolerance = 2.0;  // [N]
+constexpr double kWindow = 1.0;     // [s]
+constexpr double kDt = 0.01;        // [s]
+
+MonitorTick tick(double time, const char* phase, int point, bool touching, double force) {
+  MonitorTick t;
+  t.time = time;
+  t.phase = phase;
+  t.probe_point = point;
+  t.touching = touching;
+  t.force = force;
+  t.desired_force = 20.0;
+  return t;
+}
+
+TEST(MissionMonitorTest, PhasesGetTheirDurationsAndTheFirstIsThePhaseSet) {
+  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  monitor.recordTick(tick(0.0, "", 0, false, 0.0));  // before the tree's first SetPhase
+  monitor.recordTick(tick(0.1, "localize", 0, false, 0.0));
+  monitor.recordTick(tick(4.0, "approach", 0, false, 0.0));
+  const MissionSummary& summary = monitor.finish(10.0);
+  ASSERT_EQ(summary.phases.size(), 2u);
+  EXPECT_EQ(summary.phases[0].name, "localize");
+  EXPECT_DOUBLE_EQ(summary.phases[0].start, 0.1);
+  EXPECT_DOUBLE_EQ(summary.phases[0].duration, 3.9);
+  EXPECT_EQ(summary.phases[1].name, "approach");
+  EXPECT_DOUBLE_EQ(summary.phases[1].duration, 6.0);
+  EXPECT_FALSE(summary.recovered);
+}
+
+// A touch of 3 s: the force ramps 0 -> 20 N over the first second, then
+// alternates 19 / 21 N. The band (18..22 N) is first entered at 18 N on the
+// ramp; the settled window is the last second (19 / 21 only).
+TEST(MissionMonitorTest, TouchStatisticsFollowTheirDefinitions) {
+  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  monitor.recordTick(tick(0.0, "probe", 1, false, 0.0));
+  double squared = 0.0;
+  int tracked = 0;
+  bool in_band = false;
+  for (int i = 0; i < 300; ++i) {
+    const double t = 1.0 + i * kDt;
+    const double force = i < 100 ? 0.2 * i : (i % 2 == 0 ? 19.0 : 21.0);
+    monitor.recordTick(tick(t, "probe", 1, true, force));
+    in_band = in_band || std::abs(force - 20.0) <= kTolerance;
+    if (in_band) {
+      squared += (force - 20.0) * (force - 20.0);
+      ++tracked;
+    }
+  }
+  monitor.recordTick(tick(4.0, "probe", 1, false, 0.0));
+  const ProbePointRecord& point = monitor.finish(4.0).probe_points.at(0);
+  EXPECT_EQ(point.index, 1);
+  EXPECT_EQ(point.attempts, 1);
+  EXPECT_EQ(point.samples, tracked);
+  EXPECT_NEAR(point.rms_error, std::sqrt(squared / tracked), 1e-12);
+  EXPECT_DOUBLE_EQ(point.peak_force, 21.0);
+  EXPECT_DOUBLE_EQ(point.settled_min, 19.0);
+  EXPECT_DOUBLE_EQ(point.settled_max, 21.0);
+  EXPECT_NEAR(point.settled_mean, 20.0, 1e-12);
+  EXPECT_TRUE(point.within_band);
+  EXPECT_FALSE(point.probed);  // only the tree's GoToCompliantPose says so
+}
+
+TEST(MissionMonitorTest, ASpikeInTheSettledWindowPutsThePointOutOfBand) {
+  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  for (int i = 0; i < 200; ++i) {
+    monitor.recordTick(tick(i * kDt, "probe", 1, true, i == 150 ? 22.5 : 20.0));
+  }
+  monitor.recordTick(tick(2.0, "probe", 1, false, 0.0));
+  const ProbePointRecord& point = monitor.finish(2.0).probe_points.at(0);
+  EXPECT_DOUBLE_EQ(point.settled_max, 22.5);
+  EXPECT_FALSE(point.within_band);
+}
+
+TEST(MissionMonitorTest, SecondTouchOfAPointReplacesTheSettledFiguresAndKeepsTheRms) {
+  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  double t = 0.0;
+  for (int i = 0; i < 150; ++i, t += kDt) {
+    monitor.recordTick(tick(t, "probe", 1, true, 21.0));  // error 1 N
+  }
+  monitor.recordTick(tick(t, "probe", 1, false, 0.0));
+  t += kDt;
+  for (int i = 0; i < 150; ++i, t += kDt) {
+    monitor.recordTick(tick(t, "probe", 1, true, 19.5));  // error 0.5 N
+  }
+  monitor.recordTick(tick(t, "probe", 1, false, 0.0));
+  const ProbePointRecord& point = monitor.finish(t).probe_points.at(0);
+  EXPECT_EQ(point.attempts, 2);
+  EXPECT_EQ(point.samples, 300);
+  EXPECT_NEAR(point.rms_error, std::sqrt((150 * 1.0 + 150 * 0.25) / 300.0), 1e-12);
+  EXPECT_DOUBLE_EQ(point.settled_mean, 19.5);
+}
+
+TEST(MissionMonitorTest, DetachmentsAreCountedWithTheirPhaseAndPoint) {
+  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  monitor.recordTick(tick(0.0, "dock", 0, false, 0.0));
+  monitor.recordMagnetEvent(1.0, "attached", -2.0, 0.0);
+  monitor.recordTick(tick(2.0, "probe", 3, false, 0.0));
+  monitor.recordMagnetEvent(2.5, "detached (moment)", 5.0, 10.0);
+  monitor.recordMagnetEvent(3.0, "released", 0.0, 0.0);
+  const MissionSummary& summary = monitor.finish(4.0);
+  EXPECT_EQ(summary.detachments, 1);
+  ASSERT_EQ(summary.magnet_events.size(), 3u);
+  EXPECT_EQ(summary.magnet_events[1].phase, "probe");
+  EXPECT_EQ(summary.magnet_events[1].probe_point, 3);
+  EXPECT_EQ(summary.magnet_events[0].phase, "dock");
+}
+
+TEST(MissionMonitorTest, EnteringAbortRecordsTheRecoveryAndItsCause) {
+  std::ostringstream progress;
+  MissionMonitor monitor(kTolerance, kWindow, &progress);
+  monitor.recordTick(tick(0.0, "probe", 1, false, 0.0));
+  monitor.recordTick(tick(5.0, "abort", 1, false, 0.0));
+  const MissionSummary& summary = monitor.finish(6.0);
+  EXPECT_TRUE(summary.recovered);
+  EXPECT_EQ(summary.abort_cause, "phase probe failed");
+  EXPECT_NE(progress.str().find("phase abort"), std::string::npos) << progress.str();
+  bool abort_event = false;
+  for (const auto& event : monitor.events()) {
+    abort_event = abort_event || event.kind == MissionEventKind::kAbort;
+  }
+  EXPECT_TRUE(abort_event);
+}
+
+TEST(MissionMonitorTest, HeldTicksAreCountedAndTheFirstNamed) {
+  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  MonitorTick held = tick(1.0, "probe", 0, false, 0.0);
+  held.fault = "non_finite_state";
+  monitor.recordTick(held);
+  held.time = 1.01;
+  held.fault = "device_fault";
+  monitor.recordTick(held);
+  const MissionSummary& summary = monitor.finish(2.0);
+  EXPECT_EQ(summary.tick_faults, 2);
+  EXPECT_EQ(summary.first_fault.rfind("non_finite_state at 1", 0), 0u) << summary.first_fault;
+}
+
+}  // namespace
+}  // namespace uvms::apps

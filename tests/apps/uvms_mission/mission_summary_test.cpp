@@ -1,0 +1,71 @@
+#include "apps/uvms_mission/mission_summary.hpp"
+
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+namespace uvms::apps {
+namespace {
+
+MissionSummary example() {
+  MissionSummary s;
+  s.outcome = "failed";
+  s.reason = "a phase failed and the recovery ran";
+  s.mission_time = 143.5;
+  s.recovered = true;
+  s.abort_cause = "phase probe failed";
+  s.phases = {{"localize", 0.0, 3.1}, {"abort", 3.1, 50.0}};
+  ProbePointRecord p;
+  p.index = 1;
+  p.attempts = 2;
+  p.probed = true;
+  p.desired_force = 20.0;
+  p.force_tolerance = 2.0;
+  p.settled_min = 18.5;
+  p.settled_max = 21.25;
+  s.probe_points = {p};
+  s.probe_points_planned = 6;
+  s.magnet_events = {{81.6, "detached (moment)", "probe", 5, 21.25, 10.0}};
+  s.detachments = 1;
+  s.errors = {"a \"quoted\" message"};
+  s.log_path = "logs/uvms_mission_0001.lcmlog";
+  return s;
+}
+
+// The schema of docs/mission.md, read back with yaml-cpp (JSON is YAML).
+TEST(MissionSummaryTest, JsonCarriesTheDocumentedFields) {
+  std::ostringstream out;
+  writeSummaryJson(example(), out);
+  const YAML::Node json = YAML::Load(out.str());
+  EXPECT_EQ(json["outcome"].as<std::string>(), "failed");
+  EXPECT_EQ(json["abort_cause"].as<std::string>(), "phase probe failed");
+  EXPECT_TRUE(json["recovered"].as<bool>());
+  EXPECT_DOUBLE_EQ(json["mission_time"].as<double>(), 143.5);
+  ASSERT_EQ(json["phases"].size(), 2u);
+  EXPECT_EQ(json["phases"][1]["name"].as<std::string>(), "abort");
+  EXPECT_DOUBLE_EQ(json["phases"][1]["duration"].as<double>(), 50.0);
+  EXPECT_EQ(json["probe_points_planned"].as<int>(), 6);
+  EXPECT_EQ(json["probe_points"][0]["attempts"].as<int>(), 2);
+  EXPECT_DOUBLE_EQ(json["probe_points"][0]["settled_max"].as<double>(), 21.25);
+  EXPECT_EQ(json["detachments"].as<int>(), 1);
+  EXPECT_EQ(json["magnet_events"][0]["type"].as<std::string>(), "detached (moment)");
+  EXPECT_EQ(json["magnet_events"][0]["probe_point"].as<int>(), 5);
+  EXPECT_EQ(json["errors"][0].as<std::string>(), "a \"quoted\" message");
+  EXPECT_EQ(json["log_path"].as<std::string>(), "logs/uvms_mission_0001.lcmlog");
+}
+
+TEST(MissionSummaryTest, PrintedSummaryNamesOutcomeCauseAndLog) {
+  std::ostringstream out;
+  printSummary(example(), out);
+  const std::string text = out.str();
+  for (const char* expected :
+       {"localize", "probe points: 1 of 6", "#1  probed", "1 detachment(s)",
+        "detached (moment) during probe (point 5)", "outcome: failed",
+        "recovery: phase probe failed", "log: logs/uvms_mission_0001.lcmlog"}) {
+    EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
+  }
+}
+
+}  // namespace
+}  // namespace uvms::apps
