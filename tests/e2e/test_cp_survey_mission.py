@@ -1,0 +1,211 @@
+"""uvms_mission --sim end to end: the default CP-survey scenario, the same
+without the reaction feed-forward, a run killed half-way, and the report
+tool on a mission's own log.
+
+What the mission should do comes from the configuration, not from a run:
+the six probe points of apps/config/localization.yaml, the desired force and
+tolerance of apps/config/girona1000.yaml and force.yaml, the telemetry rates
+of apps/config/telemetry.yaml. Counts are taken from the LCM log with the
+`lcm` package, which nobody here wrote.
+
+Environment (tests/e2e/CMakeLists.txt): UVMS_MISSION (the binary),
+UVMS_LCM_PYTHON (generated uvms_lcm package), UVMS_SOURCE_DIR.
+"""
+
+import json
+import os
+import signal
+import struct
+import subprocess
+import sys
+import time
+from collections import Counter
+
+import lcm
+import pytest
+import yaml
+
+MISSION = os.environ["UVMS_MISSION"]
+TYPES = os.environ["UVMS_LCM_PYTHON"]
+SOURCE = os.environ["UVMS_SOURCE_DIR"]
+CONFIG = os.path.join(SOURCE, "apps", "config")
+PHASES = ["localize", "approach", "dock", "probe", "undock", "surface"]
+
+sys.path.insert(0, TYPES)
+import uvms_lcm  # noqa: E402
+
+TYPE_BY_FINGERPRINT = {cls._get_packed_fingerprint(): cls
+                       for cls in (getattr(uvms_lcm, n) for n in dir(uvms_lcm) if n.endswith("_t"))}
+
+
+def load_yaml(name):
+    with open(os.path.join(CONFIG, name)) as f:
+        return yaml.safe_load(f)
+
+
+def run_mission(out_dir, *extra, check_code=None):
+    summary = out_dir / "summary.json"
+    log = out_dir / "mission.lcmlog"
+    result = subprocess.run(
+        [MISSION, "--sim", "--summary", str(summary), "--log", str(log), *extra],
+        cwd=out_dir, capture_output=True, text=True, timeout=1200)
+    if check_code is not None:
+        assert result.returncode == check_code, result.stdout + result.stderr
+    with open(summary) as f:
+        return result, json.load(f), log
+
+
+def read_log(path):
+    """[(channel, utime of the message [us], message)] in log order."""
+    events = []
+    for event in lcm.EventLog(str(path), "r"):
+        cls = TYPE_BY_FINGERPRINT.get(event.data[:8])
+        if cls is not None:
+            message = cls.decode(event.data)
+            events.append((event.channel, message.utime, message))
+    return events
+
+
+@pytest.fixture(scope="module")
+def default_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("default")
+    result, summary, log = run_mission(out, check_code=0)
+    return result, summary, read_log(log), log
+
+
+@pytest.fixture(scope="module")
+def uncompensated_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("no_feedforward")
+    result, summary, log = run_mission(out, "--set", "mission.feedforward_factor=0",
+                                       check_code=1)
+    return result, summary, read_log(log)
+
+
+def test_default_mission_runs_every_phase_in_order(default_run):
+    result, summary, _, _ = default_run
+    assert summary["outcome"] == "succeeded", result.stdout
+    assert [p["name"] for p in summary["phases"]] == PHASES
+    assert all(p["duration"] > 0 for p in summary["phases"])
+    # cp_survey.yaml's Surface: depth 0.5 m, within its default tolerance of
+    # 0.3 m (mission/nodes/vehicle_nodes.cpp).
+    assert summary["surfaced"] and summary["final_depth"] <= 0.5 + 0.3
+    assert not summary["recovered"]
+    assert summary["tick_faults"] == 0
+    assert summary["errors"] == []
+
+
+def test_default_mission_probes_every_point_inside_the_force_band(default_run):
+    _, summary, events, _ = default_run
+    planned = len(load_yaml("localization.yaml")["setpoints"]["probes"])
+    assert planned == 6
+    desired = load_yaml("girona1000.yaml")["mission"]["contact_force"]
+    tolerance = load_yaml("force.yaml")["admittance"]["force_tolerance"]
+    assert summary["probe_points_planned"] == planned
+    points = summary["probe_points"]
+    assert [p["index"] for p in points] == list(range(1, planned + 1))
+    for p in points:
+        assert p["probed"], p
+        assert p["desired_force"] == desired
+        assert desired - tolerance <= p["settled_min"] <= p["settled_max"] <= desired + tolerance, p
+    # The same count from the log, by the lcm package.
+    probed = [m.probe_point_index for _, _, m in events
+              if isinstance(m, uvms_lcm.mission_event_t) and m.kind == "point_probed"]
+    assert probed == list(range(1, planned + 1))
+    # And the force itself, from the admittance channel (50 Hz): each touch is
+    # a run of messages with the compliant touch active; in the last second of
+    # each, every measured force is inside the band.
+    touches, current = [], []
+    for _, utime, m in events:
+        if isinstance(m, uvms_lcm.admittance_state_t):
+            if m.active:
+                current.append((utime / 1e6, m.measured_wrench[2]))
+            elif current:
+                touches.append(current)
+                current = []
+    assert len(touches) == planned
+    for touch in touches:
+        end = touch[-1][0]
+        last_second = [f for t, f in touch if t > end - 1.0 + 1e-6]
+        assert len(last_second) >= 45
+        assert all(abs(f - desired) <= tolerance for f in last_second), last_second
+    assert summary["detachments"] == 0
+
+
+def test_default_mission_log_holds_every_channel_at_its_rate(default_run):
+    _, summary, events, _ = default_run
+    telemetry = load_yaml("telemetry.yaml")["telemetry"]
+    rates = telemetry["rates"]
+    prefix = telemetry["channel_prefix"]
+    groups = {"VEHICLE_STATE": "state", "JOINT_STATE": "state", "TOOL_POSES": "state",
+              "TASK_STATUS": "tasks", "FT_WRENCH": "force", "ADMITTANCE": "force",
+              "VEHICLE_CONTROL": "control", "CONTACT_DETECTOR": "control",
+              "MISSION_PHASE": "mission", "TELEMETRY_STATS": "stats"}
+    counts = Counter(channel for channel, _, _ in events)
+    duration = summary["mission_time"]
+    for suffix, group in groups.items():
+        expected = rates[group] * duration
+        assert abs(counts[prefix + suffix] - expected) <= 0.02 * expected + 2, (suffix, counts)
+    for suffix in ["BT_EVENT", "MISSION_EVENT", "MARKER_DETECTIONS", "CYLINDER_FIT"]:
+        assert counts[prefix + suffix] > 0, suffix
+    # Periodic messages are stamped with the mission clock at their rate.
+    stamps = [utime for channel, utime, _ in events if channel == prefix + "VEHICLE_STATE"]
+    steps = {b - a for a, b in zip(stamps, stamps[1:])}
+    assert steps == {int(round(1e6 / rates["state"]))}
+
+
+def test_without_feedforward_the_magnet_detaches_while_probing_and_the_recovery_surfaces(
+        uncompensated_run, default_run):
+    result, summary, events = uncompensated_run
+    assert summary["outcome"] == "failed"
+    assert summary["detachments"] >= 1, result.stdout
+    first = next(m for m in summary["magnet_events"] if m["type"].startswith("detached"))
+    assert first["phase"] == "probe"
+    assert summary["recovered"]
+    assert "probe" in summary["abort_cause"]
+    assert [p["name"] for p in summary["phases"]][-1] == "abort"
+    assert summary["surfaced"]
+    kinds = [m.kind for _, _, m in events if isinstance(m, uvms_lcm.mission_event_t)]
+    assert "detached" in kinds and "abort" in kinds
+    # The compensated run, same scenario and seed: no detachment.
+    assert default_run[1]["detachments"] == 0
+
+
+def test_a_killed_mission_leaves_a_readable_log(tmp_path):
+    log = tmp_path / "killed.lcmlog"
+    process = subprocess.Popen([MISSION, "--sim", "--quiet", "--log", str(log), "--realtime"],
+                               cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    # Paced to the wall clock, the mission is still localizing after a few
+    # seconds; the log is flushed every 0.1 s of real time.
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and (not log.exists() or log.stat().st_size < 200_000):
+        assert process.poll() is None, process.stderr.read()
+        time.sleep(0.05)
+    process.send_signal(signal.SIGKILL)
+    process.wait(timeout=30)
+    assert process.returncode == -signal.SIGKILL
+    # Every complete event decodes; an event cut by the kill can only be the
+    # last one.
+    events = []
+    try:
+        for event in lcm.EventLog(str(log), "r"):
+            events.append(event)
+    except (IOError, ValueError, struct.error):
+        pass
+    assert len(events) > 500
+    decoded = [TYPE_BY_FINGERPRINT[e.data[:8]].decode(e.data) for e in events[:-1]]
+    assert len(decoded) == len(events) - 1
+    channels = {e.channel for e in events}
+    assert "UVMS_VEHICLE_STATE" in channels and "UVMS_BT_EVENT" in channels
+
+
+def test_the_report_tool_reads_the_mission_log(default_run, tmp_path):
+    _, summary, _, log = default_run
+    report = os.path.join(SOURCE, "tools", "report", "uvms_report.py")
+    subprocess.run([sys.executable, report, str(log), "--out", str(tmp_path), "--types", TYPES],
+                   check=True, timeout=600, capture_output=True)
+    with open(tmp_path / "summary.json") as f:
+        report_summary = json.load(f)
+    for name in report_summary["figures"]:
+        with open(tmp_path / name, "rb") as f:
+            assert f.read(8) == b"\x89PNG\r\n\x1a\n"
+    assert report_summary["detachments"] == summary["detachments"]
