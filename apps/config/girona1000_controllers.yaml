@@ -28,7 +28,10 @@ controllers:
       bravo_joint5: {p: 5.0, i: 0.0, d: 0.2, i_clamp: 1.0}
       bravo_joint6: {p: 5.0, i: 0.0, d: 0.2, i_clamp: 1.0}
     constraints:
-      goal_time: 0.5
+      # The reference's 0.5 s, plus 1.5 s: with the wrist joints' derivative
+      # gain the arm rings for about a second after the unfold's last
+      # waypoint (0.4 rad/s to rest) before every joint is below 0.001 rad/s.
+      goal_time: 2.0
       stopped_velocity_tolerance: 0.001
       bravo_joint1: {trajectory: 0.05, goal: 0.05}
       bravo_joint2: {trajectory: 0.05, goal: 0.05}

@@ -28,10 +28,12 @@ struct TaskReport {
 
 /// The probe's contact state while a compliant touch is active.
 struct ContactReport {
-  bool active = false;          ///< a touch begun with beginContact is running
-  double force = 0.0;           ///< [N] measured contact force along the probe axis (pushing > 0)
-  double desired_force = 0.0;   ///< [N]
-  double position_error = 0.0;  ///< [m] probe tip to its (undeformed) target
+  bool active = false;         ///< a touch begun with beginContact is running
+  double force = 0.0;          ///< [N] measured contact force along the probe axis (pushing > 0)
+  double desired_force = 0.0;  ///< [N]
+  /// [m] probe tip to its (undeformed) target, across the probe axis (along
+  /// it, the force decides where the tip stops)
+  double position_error = 0.0;
   /// [s] how long the force has stayed inside the admittance's tolerance
   /// band at every control tick (0 when the last tick was outside): the tree
   /// ticks ten times slower and would not see a short excursion.

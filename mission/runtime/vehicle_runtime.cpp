@@ -384,10 +384,14 @@ ContactReport VehicleRuntime::contactReport() const {
   report.force = state_.contact_force;
   report.desired_force = desired_force_;
   report.settled_time = settled_time_;
-  report.position_error =
-      (data_.oMf[model_.roleFrame("probe_tip")].translation() -
-       (touch_target_ * Eigen::Translation3d(0.0, 0.0, -config_.touch_depth)).translation())
-          .norm();
+  // Across the probe axis only: along it the force control decides where
+  // the tip stops (the target is a fitted surface, centimetres off the real
+  // one), so the pose tolerance judges where on the surface the tip is.
+  const Eigen::Vector3d error =
+      data_.oMf[model_.roleFrame("probe_tip")].translation() -
+      (touch_target_ * Eigen::Translation3d(0.0, 0.0, -config_.touch_depth)).translation();
+  const Eigen::Vector3d axis = touch_target_.linear().col(2);
+  report.position_error = (error - error.dot(axis) * axis).norm();
   return report;
 }
 

@@ -167,6 +167,19 @@ TEST_F(Fixture, ContactSwapsTheProbeTasks) {
   EXPECT_TRUE(runtime.taskReport("bravo_ee_pose").enabled);
 }
 
+// The touch's position error is measured across the probe axis: a target
+// 5 cm behind the tip along the axis (where the force control decides) is
+// no error, 4 cm beside it is 4 cm.
+TEST_F(Fixture, ContactPositionErrorIgnoresTheProbeAxis) {
+  runtime.controlTick(0.01);
+  const Eigen::Isometry3d tip = runtime.data().oMf[runtime.model().roleFrame("probe_tip")];
+  runtime.beginContact(tip * Eigen::Translation3d(0.0, 0.0, 0.05), 20.0);
+  EXPECT_LT(runtime.contactReport().position_error, 1e-9);
+  runtime.beginContact(tip * Eigen::Translation3d(0.04, 0.0, 0.05), 20.0);
+  EXPECT_NEAR(runtime.contactReport().position_error, 0.04, 1e-9);
+  EXPECT_DOUBLE_EQ(runtime.contactReport().settled_time, 0.0);
+}
+
 TEST_F(Fixture, PistonCommandsGoToThePistonDevice) {
   runtime.commandPiston(runtime.pistonExtended());
   runtime.controlTick(0.01);
