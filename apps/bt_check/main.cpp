@@ -8,6 +8,7 @@
 #include <iostream>
 #include <set>
 
+#include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
 #include "mission/bt/check.hpp"
 #include "mission/bt/dot.hpp"
@@ -86,13 +87,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const uvms::apps::UsageError& e) {
-    std::cerr << "bt_check: " << e.what() << "\n\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "bt_check: " << e.what() << '\n';
-    return 1;
-  }
+  return uvms::apps::runApp({"bt_check", kUsage, 1}, run, argc, argv);
 }

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
 #include "mission/bt/factory.hpp"
 #include "mission/bt/recorder.hpp"
@@ -140,19 +141,18 @@ int run(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// A tree's diagnostics already name their files and lines: printed as they are.
+int runReportingTreeErrors(int argc, char** argv) {
   try {
     return run(argc, argv);
-  } catch (const uvms::apps::UsageError& e) {
-    std::cerr << "bt_run: " << e.what() << "\n\n" << kUsage;
-    return 2;
   } catch (const uvms::bt::TreeError& e) {
     std::cerr << e.what() << '\n';
     return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "bt_run: " << e.what() << '\n';
-    return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return uvms::apps::runApp({"bt_run", kUsage, 1}, runReportingTreeErrors, argc, argv);
 }

@@ -1,7 +1,7 @@
 # Helpers shared by the command-line apps: argument parsing, JSON output,
 # default configuration paths, and the vehicle's real-time support (steady
 # clock, periodic timer with overrun detection, SCHED_FIFO/affinity/mlockall).
-add_library(uvms_app_common STATIC cli.cpp json_writer.cpp config_paths.cpp configuration_args.cpp
+add_library(uvms_app_common STATIC app_main.cpp cli.cpp json_writer.cpp config_paths.cpp configuration_args.cpp
   steady_clock.cpp periodic_timer.cpp realtime_policy.cpp)
 target_include_directories(uvms_app_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uvms_app_common PUBLIC uvms::core Threads::Threads)

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
 #include "apps/common/config_paths.hpp"
 #include "apps/uvms_hw/bringup.hpp"
@@ -117,13 +118,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const uvms::apps::UsageError& e) {
-    std::cerr << "uvms_hw: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "uvms_hw: " << e.what() << "\n";
-    return 1;
-  }
+  return uvms::apps::runApp({"uvms_hw", kUsage, 1}, run, argc, argv);
 }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
 #include "apps/common/config_paths.hpp"
 #include "apps/common/configuration_args.hpp"
@@ -95,13 +96,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const uvms::apps::UsageError& e) {
-    std::cerr << "uvms_kin: " << e.what() << "\n\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "uvms_kin: " << e.what() << '\n';
-    return 2;
-  }
+  return uvms::apps::runApp({"uvms_kin", kUsage, 2}, run, argc, argv);
 }

@@ -10,6 +10,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
 #include "apps/common/config_paths.hpp"
 #include "apps/common/json_writer.hpp"
@@ -168,13 +169,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const uvms::apps::UsageError& e) {
-    std::cerr << "uvms_localize: " << e.what() << "\n\n" << kUsage;
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "uvms_localize: " << e.what() << '\n';
-    return 1;
-  }
+  return uvms::apps::runApp({"uvms_localize", kUsage, 1}, run, argc, argv);
 }

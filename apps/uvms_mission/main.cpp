@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
 #include "apps/common/config_paths.hpp"
 #include "apps/common/periodic_timer.hpp"
@@ -382,13 +383,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const uvms::apps::UsageError& e) {
-    std::cerr << "uvms_mission: " << e.what() << "\n\n" << kUsage;
-    return kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "uvms_mission: " << e.what() << '\n';
-    return kBadInput;
-  }
+  return uvms::apps::runApp({"uvms_mission", kUsage, kBadInput}, run, argc, argv);
 }

@@ -27,6 +27,13 @@ class ContactForceControllerTest : public ::testing::Test {
     forwardKinematics(model_, data_, c.vehicle_pose, c.q);
   }
   const Eigen::Isometry3d& tip() const { return data_.oMf[model_.roleFrame("probe_tip")]; }
+  /// Tares on unloaded readings (tool weight only).
+  void tare(ContactForceController& controller) {
+    controller.requestTare();
+    for (int i = 0; i < config_.ft_processing.tare_samples; ++i) {
+      controller.update(data_, reading({0, 0, 0}), tip(), kDt);
+    }
+  }
   Wrench reading(const Eigen::Vector3d& on_tip) const {
     return testing::sensorReading(probe_, data_.oMf[model_.roleFrame("ft_sensor")], on_tip,
                                   config_.ft_processing.tool.volume, Wrench::Zero());
@@ -53,10 +60,7 @@ TEST_F(ContactForceControllerTest, NoFeedforwardOutOfContact) {
 TEST_F(ContactForceControllerTest, PressingGivesTheReactionFeedforwardInTheBodyFrame) {
   config_.feedforward.compensation_factor = 0.5;
   ContactForceController controller(model_, config_);
-  controller.requestTare();
-  for (int i = 0; i < config_.ft_processing.tare_samples; ++i) {
-    controller.update(data_, reading({0, 0, 0}), tip(), kDt);
-  }
+  tare(controller);
   ASSERT_TRUE(controller.ftProcessor().tared());
   controller.startTouch((Wrench() << 0, 0, 15, 0, 0, 0).finished());
   // The probe presses 15 N along its axis: the surface pushes back on the tip.
@@ -86,10 +90,7 @@ TEST_F(ContactForceControllerTest, TheMissionsFactorReplacesTheConfiguredOne) {
   ContactForceController controller(model_, config_);
   controller.setCompensationFactor(0.0);
   EXPECT_EQ(controller.compensationFactor(), 0.0);
-  controller.requestTare();
-  for (int i = 0; i < config_.ft_processing.tare_samples; ++i) {
-    controller.update(data_, reading({0, 0, 0}), tip(), kDt);
-  }
+  tare(controller);
   controller.startTouch((Wrench() << 0, 0, 15, 0, 0, 0).finished());
   const Eigen::Vector3d F = 15.0 * tip().linear().col(2);
   ContactForceOutput out;
