@@ -3,14 +3,14 @@
 # report of its log (tools/report/uvms_report.py).
 #   tools/run_mission.sh BUILD_DIR [uvms_mission options...]
 # Called by `tools/setup.sh mission` after the build. Runs happen in
-# BUILD_DIR/mission: logs/uvms_mission_NNNN.lcmlog (telemetry.yaml), the
+# BUILD_DIR/mission_runs: logs/uvms_mission_NNNN.lcmlog (telemetry.yaml), the
 # summary JSON beside it, the report in report_NNNN/. The exit status is the
 # mission's (0 only when it succeeded).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD_DIR="$(cd "$1" && pwd)"
 shift
-RUN_DIR="${BUILD_DIR}/mission"
+RUN_DIR="${BUILD_DIR}/mission_runs"
 mkdir -p "${RUN_DIR}"
 cd "${RUN_DIR}"
 

@@ -146,7 +146,10 @@ def rms(values):
 
 def force_statistics(log):
     """Contact force over the admittance samples with the controller active
-    (the probe touching): overall and per touch (each contiguous active run)."""
+    (the probe touching): overall and per touch (each contiguous active run).
+    Errors count from the touch's first sample inside the tolerance band, as
+    in uvms_mission's summary (docs/mission.md): before it the probe is still
+    travelling to the surface, which is not force control."""
     msgs = log.messages("admittance_state_t")
     if not msgs:
         return None
@@ -156,17 +159,23 @@ def force_statistics(log):
     measured = np.array([m.measured_wrench[CONTACT_ROW] for m in msgs])
     tolerance = np.array([m.force_tolerance for m in msgs])
     error = measured - desired
-    touches = []
+    touches, tracked = [], []
     for first, last in active_segments(active):
-        e = error[first:last]
+        inside = np.flatnonzero(np.abs(error[first:last]) <= tolerance[first:last])
+        begin = first + int(inside[0]) if inside.size else last
+        e = error[begin:last]
+        tracked.append(e)
         touches.append({
             "start": float(t[first]), "end": float(t[last - 1]), "samples": last - first,
+            "tracking_samples": last - begin,
             "desired_mean": float(np.mean(desired[first:last])),
-            "measured_mean": float(np.mean(measured[first:last])),
-            "rms_error": rms(e), "max_abs_error": float(np.max(np.abs(e))),
-            "within_tolerance": float(np.mean(np.abs(e) <= tolerance[first:last])),
+            "measured_mean": float(np.mean(measured[begin:last])) if e.size else None,
+            "rms_error": rms(e), "max_abs_error": float(np.max(np.abs(e))) if e.size else None,
+            "within_tolerance": float(np.mean(np.abs(e) <= tolerance[begin:last]))
+            if e.size else 0.0,
         })
-    return {"samples": int(active.sum()), "rms_error": rms(error[active]), "touches": touches}
+    all_tracked = np.concatenate(tracked) if tracked else np.array([])
+    return {"samples": int(active.sum()), "rms_error": rms(all_tracked), "touches": touches}
 
 
 def summarize(log):
@@ -452,6 +461,9 @@ def markdown(summary):
               for p in summary["phases"]]
     if force and force["touches"]:
         lines += ["", "## Probe touches", "",
+                  "Force error statistics count from each touch's first sample inside the "
+                  "tolerance band (the travel to the surface before it is not force control).",
+                  "",
                   "| touch | start [s] | samples | mean force [N] | RMS error [N] "
                   "| max error [N] | within tolerance |", "|---|---|---|---|---|---|---|"]
         lines += [f"| {i + 1} | {fmt(t['start'], 2)} | {t['samples']} | "
