@@ -264,7 +264,8 @@ int run(int argc, char** argv) {
   tree->addObserver(bt_telemetry);
   uvms::apps::MissionTelemetry telemetry(publisher, runtime, localizer, contact_threshold);
   const uvms::AdmittanceParams& admittance = runtime.contactForce().admittance().params();
-  uvms::apps::MissionMonitor monitor(admittance.force_tolerance, /*settle_window=*/1.0, progress);
+  uvms::apps::MissionMonitor monitor(admittance.force_tolerance, /*settle_window=*/1.0,
+                                     runtime.controlPeriod(), progress);
   tree->addObserver(monitor);
   if (progress != nullptr) {
     *progress << "uvms_mission: scenario " << scenario_path << " (seed " << scenario.seed

@@ -10,8 +10,12 @@
 
 namespace uvms::apps {
 
-MissionMonitor::MissionMonitor(double force_tolerance, double settle_window, std::ostream* progress)
-    : force_tolerance_(force_tolerance), settle_window_(settle_window), progress_(progress) {}
+MissionMonitor::MissionMonitor(double force_tolerance, double settle_window, double control_period,
+                               std::ostream* progress)
+    : force_tolerance_(force_tolerance),
+      settle_window_(settle_window),
+      progress_(progress),
+      window_(static_cast<std::size_t>(std::ceil(settle_window / control_period)) + 2) {}
 
 void MissionMonitor::emit(double time, MissionEventKind kind, std::string text) {
   if (progress_ != nullptr) {
@@ -80,7 +84,7 @@ void MissionMonitor::recordTick(const MonitorTick& tick) {
     touching_ = true;
     touch_point_ = probe_point_;
     tracking_ = false;
-    window_.clear();
+    window_size_ = 0;
     ProbePointRecord& record = point(touch_point_);
     squared_error_sum_ = record.rms_error * record.rms_error * record.samples;
     ++record.attempts;
@@ -103,27 +107,34 @@ void MissionMonitor::recordTick(const MonitorTick& tick) {
     squared_error_sum_ += error * error;
     record.rms_error = std::sqrt(squared_error_sum_ / record.samples);
   }
-  window_.emplace_back(tick.time, tick.force);
-  while (!window_.empty() && window_.front().first < tick.time - settle_window_ + 1e-9) {
-    window_.pop_front();
+  if (window_size_ == window_.size()) {
+    window_head_ = (window_head_ + 1) % window_.size();
+    --window_size_;
+  }
+  window_[(window_head_ + window_size_) % window_.size()] = {tick.time, tick.force};
+  ++window_size_;
+  while (window_[window_head_].first < tick.time - settle_window_ + 1e-9) {
+    window_head_ = (window_head_ + 1) % window_.size();
+    --window_size_;
   }
 }
 
 void MissionMonitor::closeTouch() {
   touching_ = false;
-  if (window_.empty()) {
+  if (window_size_ == 0) {
     return;
   }
   ProbePointRecord& record = point(touch_point_);
   double sum = 0.0;
-  record.settled_min = window_.front().second;
-  record.settled_max = window_.front().second;
-  for (const auto& [time, force] : window_) {
+  record.settled_min = window_[window_head_].second;
+  record.settled_max = record.settled_min;
+  for (std::size_t i = 0; i < window_size_; ++i) {
+    const double force = window_[(window_head_ + i) % window_.size()].second;
     sum += force;
     record.settled_min = std::min(record.settled_min, force);
     record.settled_max = std::max(record.settled_max, force);
   }
-  record.settled_mean = sum / static_cast<double>(window_.size());
+  record.settled_mean = sum / static_cast<double>(window_size_);
   record.within_band = record.settled_min >= record.desired_force - force_tolerance_ &&
                        record.settled_max <= record.desired_force + force_tolerance_;
 }

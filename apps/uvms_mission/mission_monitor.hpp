@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "apps/telemetry/telemetry_samples.hpp"
 #include "apps/uvms_mission/mission_summary.hpp"
@@ -37,10 +38,14 @@ class MissionMonitor final : public bt::Observer {
  public:
   /// `force_tolerance` [N] is the band the summary judges the settled force
   /// against, `settle_window` [s] the span it is judged over (the compliant
-  /// touch's settle time). Progress lines go to `progress` unless null.
-  MissionMonitor(double force_tolerance, double settle_window, std::ostream* progress);
+  /// touch's settle time), `control_period` [s] the spacing of recordTick
+  /// calls (it sizes the window's storage). Progress lines go to `progress`
+  /// unless null.
+  MissionMonitor(double force_tolerance, double settle_window, double control_period,
+                 std::ostream* progress);
 
-  /// Every control tick, after the control step.
+  /// Every control tick, after the control step. Allocation-free except
+  /// when it reports an event (a phase, a probe point, a first fault).
   void recordTick(const MonitorTick& tick);
   /// A magnet attachment or detachment at `time`.
   void recordMagnetEvent(double time, std::string type, double tension, double moment);
@@ -89,7 +94,11 @@ class MissionMonitor final : public bt::Observer {
   int touch_point_ = 0;
   bool tracking_ = false;  // the force has reached the band once in this touch
   double squared_error_sum_ = 0.0;
-  std::deque<std::pair<double, double>> window_;
+  // (time, force) of the settle window, oldest first: a ring preallocated
+  // for the window at the control rate.
+  std::vector<std::pair<double, double>> window_;
+  std::size_t window_head_ = 0;
+  std::size_t window_size_ = 0;
 };
 
 }  // namespace uvms::apps

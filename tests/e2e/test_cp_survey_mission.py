@@ -209,3 +209,29 @@ def test_the_report_tool_reads_the_mission_log(default_run, tmp_path):
         with open(tmp_path / name, "rb") as f:
             assert f.read(8) == b"\x89PNG\r\n\x1a\n"
     assert report_summary["detachments"] == summary["detachments"]
+
+
+@pytest.mark.parametrize("args, expected", [
+    (["--set", "mission.feedforward_factor=2"],
+     "girona1000.yaml: mission.feedforward_factor: value 2 out of range"),
+    (["--set", "misson.contact_force=10"], "no key 'misson'"),
+    (["--set", "scenario.current=[.nan, 0, 0]"], "default_scenario.yaml: current"),
+    (["--set", "force.admittance.force_tolerance=-1"], "force.yaml: admittance.force_tolerance"),
+    (["--set", "mission.contact_force"], "expected KEY.PATH=VALUE"),
+    (["--tree", "BROKEN_TREE"], "broken_tree.yaml:3"),
+])
+def test_bad_input_is_named_and_nothing_runs(tmp_path, args, expected):
+    broken = tmp_path / "broken_tree.yaml"
+    broken.write_text("main_tree: T\ntrees:\n  T: {root: {type: NoSuchNode}}\n")
+    args = [str(broken) if a == "BROKEN_TREE" else a for a in args]
+    result = subprocess.run([MISSION, "--sim", "--log", str(tmp_path / "x.lcmlog"), *args],
+                            cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    assert result.returncode == 2, result.stdout + result.stderr
+    assert expected in result.stderr, result.stderr
+    assert not (tmp_path / "x.lcmlog").exists()  # rejected before anything started
+
+
+def test_without_sim_the_vehicle_mode_is_refused_with_the_reason(tmp_path):
+    result = subprocess.run([MISSION], cwd=tmp_path, capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2
+    assert "navigation driver" in result.stderr

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/allocation_counter.hpp"
+
 namespace uvms::apps {
 namespace {
 
@@ -24,7 +26,7 @@ MonitorTick tick(double time, const char* phase, int point, bool touching, doubl
 }
 
 TEST(MissionMonitorTest, PhasesGetTheirDurationsAndTheFirstIsThePhaseSet) {
-  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
   monitor.recordTick(tick(0.0, "", 0, false, 0.0));  // before the tree's first SetPhase
   monitor.recordTick(tick(0.1, "localize", 0, false, 0.0));
   monitor.recordTick(tick(4.0, "approach", 0, false, 0.0));
@@ -42,7 +44,7 @@ TEST(MissionMonitorTest, PhasesGetTheirDurationsAndTheFirstIsThePhaseSet) {
 // alternates 19 / 21 N. The band (18..22 N) is first entered at 18 N on the
 // ramp; the settled window is the last second (19 / 21 only).
 TEST(MissionMonitorTest, TouchStatisticsFollowTheirDefinitions) {
-  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
   monitor.recordTick(tick(0.0, "probe", 1, false, 0.0));
   double squared = 0.0;
   int tracked = 0;
@@ -72,7 +74,7 @@ TEST(MissionMonitorTest, TouchStatisticsFollowTheirDefinitions) {
 }
 
 TEST(MissionMonitorTest, ASpikeInTheSettledWindowPutsThePointOutOfBand) {
-  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
   for (int i = 0; i < 200; ++i) {
     monitor.recordTick(tick(i * kDt, "probe", 1, true, i == 150 ? 22.5 : 20.0));
   }
@@ -83,7 +85,7 @@ TEST(MissionMonitorTest, ASpikeInTheSettledWindowPutsThePointOutOfBand) {
 }
 
 TEST(MissionMonitorTest, SecondTouchOfAPointReplacesTheSettledFiguresAndKeepsTheRms) {
-  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
   double t = 0.0;
   for (int i = 0; i < 150; ++i, t += kDt) {
     monitor.recordTick(tick(t, "probe", 1, true, 21.0));  // error 1 N
@@ -101,8 +103,26 @@ TEST(MissionMonitorTest, SecondTouchOfAPointReplacesTheSettledFiguresAndKeepsThe
   EXPECT_DOUBLE_EQ(point.settled_mean, 19.5);
 }
 
+// It runs in the control loop: a touch of 10 s (ten times the window, so
+// the ring wraps) records without touching the heap.
+TEST(MissionMonitorTest, RecordingATouchAllocatesNothing) {
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
+  monitor.recordTick(tick(0.0, "probe", 1, false, 0.0));
+  monitor.recordTick(tick(kDt, "probe", 1, true, 0.0));
+  testing::AllocationCounter counter;
+  for (int i = 2; i < 1000; ++i) {
+    monitor.recordTick(tick(i * kDt, "probe", 1, true, 20.0 + 0.5 * std::sin(i)));
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  monitor.recordTick(tick(10.0, "probe", 1, false, 0.0));
+  const ProbePointRecord& point = monitor.finish(10.0).probe_points.at(0);
+  EXPECT_GE(point.settled_min, 19.5);
+  EXPECT_LE(point.settled_max, 20.5);
+  EXPECT_EQ(point.samples, 998);  // ticks 2..999: the first touching tick (0 N) is before the band
+}
+
 TEST(MissionMonitorTest, DetachmentsAreCountedWithTheirPhaseAndPoint) {
-  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
   monitor.recordTick(tick(0.0, "dock", 0, false, 0.0));
   monitor.recordMagnetEvent(1.0, "attached", -2.0, 0.0);
   monitor.recordTick(tick(2.0, "probe", 3, false, 0.0));
@@ -118,7 +138,7 @@ TEST(MissionMonitorTest, DetachmentsAreCountedWithTheirPhaseAndPoint) {
 
 TEST(MissionMonitorTest, EnteringAbortRecordsTheRecoveryAndItsCause) {
   std::ostringstream progress;
-  MissionMonitor monitor(kTolerance, kWindow, &progress);
+  MissionMonitor monitor(kTolerance, kWindow, kDt, &progress);
   monitor.recordTick(tick(0.0, "probe", 1, false, 0.0));
   monitor.recordTick(tick(5.0, "abort", 1, false, 0.0));
   const MissionSummary& summary = monitor.finish(6.0);
@@ -133,7 +153,7 @@ TEST(MissionMonitorTest, EnteringAbortRecordsTheRecoveryAndItsCause) {
 }
 
 TEST(MissionMonitorTest, HeldTicksAreCountedAndTheFirstNamed) {
-  MissionMonitor monitor(kTolerance, kWindow, nullptr);
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
   MonitorTick held = tick(1.0, "probe", 0, false, 0.0);
   held.fault = "non_finite_state";
   monitor.recordTick(held);
