@@ -308,6 +308,8 @@ int run(int argc, char** argv) {
     monitor_tick.fault = state.status == uvms::mission::TickStatus::kOk
                              ? nullptr
                              : uvms::mission::toString(state.status);
+    monitor_tick.device = state.faulted_device;
+    monitor_tick.device_reason = state.fault_reason;
     monitor.recordTick(monitor_tick);
     if (tick % ticks_per_tree == 0) {
       status = tree->tick();

@@ -73,9 +73,14 @@ void MissionMonitor::recordTick(const MonitorTick& tick) {
   }
   if (tick.fault != nullptr) {
     if (summary_.tick_faults == 0) {
-      summary_.first_fault = std::string(tick.fault) + " at " + std::to_string(tick.time) + " s";
-      emit(tick.time, MissionEventKind::kError,
-           "control tick held the vehicle: " + std::string(tick.fault));
+      std::ostringstream what;
+      what << tick.fault;
+      if (tick.device != nullptr) {
+        what << " (" << tick.device << ": " << (tick.device_reason ? tick.device_reason : "?")
+             << ")";
+      }
+      summary_.first_fault = what.str() + " at " + std::to_string(tick.time) + " s";
+      emit(tick.time, MissionEventKind::kError, "control tick held the vehicle: " + what.str());
     }
     ++summary_.tick_faults;
   }

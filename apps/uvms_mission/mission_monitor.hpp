@@ -31,6 +31,9 @@ struct MonitorTick {
   double desired_force = 0.0;  ///< [N]
   /// Why the tick held the vehicle; nullptr when it commanded motion.
   const char* fault = nullptr;
+  /// With a device fault: the device and the driver's reason (else null).
+  const char* device = nullptr;
+  const char* device_reason = nullptr;
 };
 
 /// Mission progress, per-point force statistics and events of one run.

@@ -1,5 +1,6 @@
 #include "drivers/sim/mass_properties.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -80,7 +81,15 @@ Hydrostatics computeHydrostatics(const Model& model, const BuoyancyParameters& p
   }
   out.hull_buoyancy_center =
       (total_buoyancy * center_of_buoyancy - link_buoyancy_moment) / out.hull_buoyancy;
+  if (!(parameters.hull_height > 0.0)) {
+    throw std::invalid_argument("hull_height must be positive");
+  }
+  out.hull_height = parameters.hull_height;
   return out;
+}
+
+double submergedFraction(double hull_height, double z) noexcept {
+  return std::clamp((z + 0.5 * hull_height) / hull_height, 0.0, 1.0);
 }
 
 Vector6d restoringWrench(const Model& model, const Hydrostatics& hydrostatics,
@@ -99,9 +108,12 @@ Vector6d restoringWrench(const Model& model, const Hydrostatics& hydrostatics,
     force += f_ned;
     moment += (c - p).cross(f_ned);
   }
-  const Eigen::Vector3d hull_force = -hydrostatics.hull_buoyancy * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d center = body.linear() * hydrostatics.hull_buoyancy_center;
+  const Eigen::Vector3d hull_force = -hydrostatics.hull_buoyancy *
+                                     submergedFraction(hydrostatics.hull_height, (p + center).z()) *
+                                     Eigen::Vector3d::UnitZ();
   force += hull_force;
-  moment += (body.linear() * hydrostatics.hull_buoyancy_center).cross(hull_force);
+  moment += center.cross(hull_force);
   Vector6d wrench;
   wrench.head<3>() = body.linear().transpose() * force;
   wrench.tail<3>() = body.linear().transpose() * moment;
@@ -116,7 +128,14 @@ double potentialEnergy(const Model& model, const Hydrostatics& hydrostatics,
     const double z = (data.oMf[f] * model.frames[f].center_of_mass).z();
     energy -= (hydrostatics.weight[f] - hydrostatics.buoyancy[f]) * z;
   }
-  energy += hydrostatics.hull_buoyancy * (data.oMf[0] * hydrostatics.hull_buoyancy_center).z();
+  // An upward force B s(z) has potential B P(z), P the primitive of the
+  // submerged fraction s: z when fully submerged, (z + h/2)^2 / 2h across the
+  // surface, 0 above it.
+  const double z = (data.oMf[0] * hydrostatics.hull_buoyancy_center).z();
+  const double h = hydrostatics.hull_height;
+  const double primitive =
+      z >= 0.5 * h ? z : (z > -0.5 * h ? (z + 0.5 * h) * (z + 0.5 * h) / (2.0 * h) : 0.0);
+  energy += hydrostatics.hull_buoyancy * primitive;
   return energy;
 }
 

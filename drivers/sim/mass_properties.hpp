@@ -34,6 +34,11 @@ struct BuoyancyParameters {
   /// Fraction of an arm link's weight its own displaced water does not carry.
   double link_wet_weight_fraction = 1.0;
   Eigen::VectorXd trim_configuration;  ///< q at which the vehicle floats level (size nq)
+  /// [m] height of the buoyant hull: rising through the free surface, the
+  /// hull's buoyancy falls linearly from full (its buoyancy centre this half
+  /// height below the surface) to zero (half of it above), so a vehicle with
+  /// its thrusters off floats awash instead of flying out of the water.
+  double hull_height = 0.5;
 };
 
 /// The weight and buoyancy of every frame and of the hull.
@@ -42,7 +47,11 @@ struct Hydrostatics {
   std::vector<double> buoyancy;  ///< [N] per frame, up, at the frame's centre of mass
   double hull_buoyancy = 0.0;    ///< [N] up
   Eigen::Vector3d hull_buoyancy_center = Eigen::Vector3d::Zero();  ///< [m] body frame
+  double hull_height = 0.5;                                        ///< [m] see BuoyancyParameters
 };
+
+/// Share of the hull's buoyancy at buoyancy-centre depth `z` [m] (NED).
+double submergedFraction(double hull_height, double z) noexcept;
 
 /// M_RB of the whole robot about base_link with the joints frozen at `q`
 /// (each frame's mass and inertia from the URDF, moved by the parallel-axis

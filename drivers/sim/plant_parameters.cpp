@@ -87,13 +87,14 @@ PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model) 
 
   const ConfigNode vehicle = root["vehicle"];
   vehicle.expectOnly({"trim_configuration", "net_buoyancy", "metacentric_height",
-                      "link_wet_weight_fraction", "added_mass", "linear_damping",
+                      "link_wet_weight_fraction", "hull_height", "added_mass", "linear_damping",
                       "quadratic_damping"});
   plant.buoyancy.trim_configuration = readTrim(vehicle["trim_configuration"], model);
   plant.buoyancy.net_buoyancy = vehicle.getInRange("net_buoyancy", -1e4, 1e4);
   plant.buoyancy.metacentric_height = vehicle.getInRange("metacentric_height", 0.0, 5.0);
   plant.buoyancy.link_wet_weight_fraction =
       vehicle.getInRange("link_wet_weight_fraction", 0.0, 1.0);
+  plant.buoyancy.hull_height = vehicle.getInRange("hull_height", 0.05, 5.0);
   plant.added_mass = readVector6(vehicle, "added_mass", 0.0, 1e5);
   plant.linear_damping = readVector6(vehicle, "linear_damping", 0.0, 1e6);
   plant.quadratic_damping = readVector6(vehicle, "quadratic_damping", 0.0, 1e6);

@@ -104,9 +104,14 @@ void VehicleRuntime::readDevices(double now) noexcept {
   const drivers::JointFeedback& bravo = devices_.bravo.feedback();
   const drivers::JointFeedback& piston = devices_.piston.feedback();
   state_.status = TickStatus::kOk;
+  state_.faulted_device = nullptr;
+  state_.fault_reason = nullptr;
   for (drivers::Device* device : devices_.all()) {
-    if (device->health().state == drivers::DeviceState::kFault) {
+    const drivers::DeviceHealth health = device->health();
+    if (health.state == drivers::DeviceState::kFault && state_.faulted_device == nullptr) {
       state_.status = TickStatus::kDeviceFault;
+      state_.faulted_device = device->name();
+      state_.fault_reason = health.reason;
     }
   }
   if (!allFinite(nav) || !eca.position.allFinite() || !bravo.position.allFinite() ||

@@ -46,6 +46,10 @@ const char* toString(TickStatus status) noexcept;
 struct TickState {
   double time = 0.0;
   TickStatus status = TickStatus::kOk;
+  /// With kDeviceFault: the first faulted device's name and its reason
+  /// (static strings from the driver), else null.
+  const char* faulted_device = nullptr;
+  const char* fault_reason = nullptr;
   Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();
   Eigen::Matrix<double, 6, 1> vehicle_velocity = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::VectorXd q;       ///< joint positions (Model q order) [rad, m]

@@ -235,3 +235,19 @@ def test_without_sim_the_vehicle_mode_is_refused_with_the_reason(tmp_path):
     result = subprocess.run([MISSION], cwd=tmp_path, capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
     assert "navigation driver" in result.stderr
+
+
+def test_a_lost_arm_holds_the_vehicle_names_the_device_and_floats_it_up(tmp_path):
+    result, summary, log = run_mission(
+        tmp_path, "--set", "scenario.faults=[{type: dropout, device: bravo, start: 60}]",
+        check_code=1)
+    assert summary["tick_faults"] > 0
+    assert summary["first_fault"].startswith("device_fault (bravo: "), summary["first_fault"]
+    assert summary["surfaced"], result.stdout
+    events = read_log(log)
+    errors = [m.text for _, _, m in events
+              if isinstance(m, uvms_lcm.mission_event_t) and m.kind == "error"]
+    assert any("bravo" in text for text in errors), errors
+    # The log runs to the end of the mission: nothing lost after the fault.
+    last = max(utime for _, utime, _ in events) / 1e6
+    assert last >= summary["mission_time"] - 1.0

@@ -48,6 +48,10 @@ vehicle:
   # Fraction of an arm link's weight not carried by its own displaced water.
   # ESTIMATE for aluminium housings with electronics (no figure in the references).
   link_wet_weight_fraction: 0.5
+  # [m] height over which the hull loses its buoyancy through the free
+  # surface. ESTIMATE: the two buoyant upper cylinders [SCN] (0.26 m) and the
+  # frame around them.
+  hull_height: 0.5
   # Diagonal added mass [kg, kg, kg, kg m^2, kg m^2, kg m^2]. ESTIMATE: the
   # hull is a flat frame of three 0.13 m radius cylinders [SCN], so it moves
   # water mostly in heave and sway.

@@ -69,7 +69,9 @@ TEST(Hydrostatics, TrimmedVehicleFloatsLevelAndRightsItselfAsAPendulum) {
   b.net_buoyancy = 0.0;
   const Hydrostatics h = computeHydrostatics(model(), b);
   const Eigen::VectorXd& q = b.trim_configuration;
-  const Vector6d level = restoringWrench(model(), h, placed(Eigen::Isometry3d::Identity(), q));
+  Eigen::Isometry3d deep = Eigen::Isometry3d::Identity();
+  deep.translation().z() = 10.0;  // well below the free surface
+  const Vector6d level = restoringWrench(model(), h, placed(deep, q));
   EXPECT_LT(level.norm(), 1e-9);
 
   const double W = totalMass() * kGravity;
@@ -83,7 +85,7 @@ TEST(Hydrostatics, TrimmedVehicleFloatsLevelAndRightsItselfAsAPendulum) {
   EXPECT_NEAR(pitch[5], 0.0, 1e-9 * W);
   EXPECT_LT(pitch.head<3>().norm(), 1e-9 * W);
 
-  Eigen::Isometry3d rolled = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d rolled = deep;
   rolled.linear() = Eigen::AngleAxisd(-a, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Vector6d roll = restoringWrench(model(), h, placed(rolled, q));
   EXPECT_NEAR(roll[3], W * b.metacentric_height * std::sin(a), 1e-9 * W);
@@ -115,6 +117,37 @@ TEST(Hydrostatics, NetBuoyancyPushesUpThroughTheCentreOfBuoyancy) {
   pose.translation().z() = 6.0;
   const double u6 = potentialEnergy(model(), h, placed(pose, b.trim_configuration));
   EXPECT_NEAR(u6 - u5, b.net_buoyancy, 1e-9);
+}
+
+// Rising through the surface the hull loses its buoyancy linearly over
+// hull_height: full with its buoyancy centre h/2 deep, half at the surface,
+// none h/2 above; the potential energy's slope is still the vertical force.
+TEST(Hydrostatics, TheHullLosesItsBuoyancyThroughTheFreeSurface) {
+  const BuoyancyParameters& b = defaultPlant().buoyancy;
+  const Hydrostatics h = computeHydrostatics(model(), b);
+  const double half = 0.5 * b.hull_height;
+  // Weight minus the links' buoyancy, down: what is left once the hull is dry.
+  const double links_down = h.hull_buoyancy - b.net_buoyancy;
+  const auto vertical = [&](double centre_depth) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation().z() = centre_depth - h.hull_buoyancy_center.z();
+    return restoringWrench(model(), h, placed(pose, b.trim_configuration))[2];
+  };
+  EXPECT_NEAR(vertical(half), -b.net_buoyancy, 1e-9);
+  EXPECT_NEAR(vertical(0.0), links_down - 0.5 * h.hull_buoyancy, 1e-6 * links_down);
+  EXPECT_NEAR(vertical(-half), links_down, 1e-6 * links_down);
+  EXPECT_NEAR(vertical(-2.0 * half), links_down, 1e-6 * links_down);
+  EXPECT_DOUBLE_EQ(submergedFraction(b.hull_height, 0.25 * half), 0.625);
+
+  const auto energy = [&](double centre_depth) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation().z() = centre_depth - h.hull_buoyancy_center.z();
+    return potentialEnergy(model(), h, placed(pose, b.trim_configuration));
+  };
+  const double dz = 1e-4;
+  for (const double z : {-0.3 * half, 0.0, 0.4 * half}) {
+    EXPECT_NEAR((energy(z + dz) - energy(z - dz)) / (2 * dz), -vertical(z), 1e-3) << z;
+  }
 }
 
 TEST(Hydrostatics, RejectsAHullWithoutBuoyancy) {

@@ -18,12 +18,13 @@ using drivers::DeviceState;
 template <typename Base>
 class Scripted : public Base {
  public:
-  const char* name() const noexcept override { return "scripted"; }
+  const char* name() const noexcept override { return name_; }
   void start(double) override { health_.state = DeviceState::kOk; }
   void update(double now) noexcept override { health_.last_feedback = now; }
   void stop() noexcept override { health_.state = DeviceState::kOffline; }
   DeviceHealth health() const noexcept override { return health_; }
   DeviceHealth health_;
+  const char* name_ = "scripted";
 };
 
 class Joints final : public Scripted<drivers::JointDevice> {
@@ -150,10 +151,19 @@ TEST_F(Fixture, AFaultedDeviceStopsAllMotion) {
   navigation.sample_.position.x() += 1.0;
   runtime.controlTick(0.01);
   EXPECT_GT(thrusters.setpoints.cwiseAbs().maxCoeff(), 0.0);
+  bravo.name_ = "bravo";
   bravo.health_.state = DeviceState::kFault;
+  bravo.health_.reason = "no feedback within the watchdog timeout";
   runtime.controlTick(0.02);
   EXPECT_EQ(runtime.state().status, TickStatus::kDeviceFault);
   EXPECT_EQ(thrusters.setpoints.cwiseAbs().maxCoeff(), 0.0);
+  ASSERT_NE(runtime.state().faulted_device, nullptr);
+  EXPECT_STREQ(runtime.state().faulted_device, "bravo");
+  EXPECT_STREQ(runtime.state().fault_reason, "no feedback within the watchdog timeout");
+  bravo.health_.state = DeviceState::kOk;
+  runtime.controlTick(0.03);
+  EXPECT_EQ(runtime.state().status, TickStatus::kOk);
+  EXPECT_EQ(runtime.state().faulted_device, nullptr);
 }
 
 TEST_F(Fixture, ContactSwapsTheProbeTasks) {
