@@ -27,6 +27,15 @@ class ContactForceControllerTest : public ::testing::Test {
     forwardKinematics(model_, data_, c.vehicle_pose, c.q);
   }
   const Eigen::Isometry3d& tip() const { return data_.oMf[model_.roleFrame("probe_tip")]; }
+  /// Starts a 15 N touch and presses the tip with `F` for 1 s.
+  ContactForceOutput press(ContactForceController& controller, const Eigen::Vector3d& F) {
+    controller.startTouch((Wrench() << 0, 0, 15, 0, 0, 0).finished());
+    ContactForceOutput out;
+    for (int i = 0; i < 100; ++i) {
+      out = controller.update(data_, reading(-F), tip(), kDt);
+    }
+    return out;
+  }
   /// Tares on unloaded readings (tool weight only).
   void tare(ContactForceController& controller) {
     controller.requestTare();
@@ -62,13 +71,9 @@ TEST_F(ContactForceControllerTest, PressingGivesTheReactionFeedforwardInTheBodyF
   ContactForceController controller(model_, config_);
   tare(controller);
   ASSERT_TRUE(controller.ftProcessor().tared());
-  controller.startTouch((Wrench() << 0, 0, 15, 0, 0, 0).finished());
   // The probe presses 15 N along its axis: the surface pushes back on the tip.
   const Eigen::Vector3d F = 15.0 * tip().linear().col(2);
-  ContactForceOutput out;
-  for (int i = 0; i < 100; ++i) {
-    out = controller.update(data_, reading(-F), tip(), kDt);
-  }
+  const ContactForceOutput out = press(controller, F);
   ASSERT_TRUE(out.admittance.in_contact);
   EXPECT_EQ(out.contact.status, FtStatus::kOk);
   // Half of F at the body origin and half of (p_t - p_b) x F, in body axes.
@@ -91,12 +96,8 @@ TEST_F(ContactForceControllerTest, TheMissionsFactorReplacesTheConfiguredOne) {
   controller.setCompensationFactor(0.0);
   EXPECT_EQ(controller.compensationFactor(), 0.0);
   tare(controller);
-  controller.startTouch((Wrench() << 0, 0, 15, 0, 0, 0).finished());
   const Eigen::Vector3d F = 15.0 * tip().linear().col(2);
-  ContactForceOutput out;
-  for (int i = 0; i < 100; ++i) {
-    out = controller.update(data_, reading(-F), tip(), kDt);
-  }
+  const ContactForceOutput out = press(controller, F);
   ASSERT_TRUE(out.admittance.in_contact);
   EXPECT_EQ(out.feedforward, Wrench::Zero());
   // Uncompensated, the magnet carries the whole reaction (the detachment the
