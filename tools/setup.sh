@@ -2,10 +2,13 @@
 # One entry point for a fresh Debian 12 machine (run as root):
 #
 #   tools/setup.sh mission   install, build, run the CP-survey mission in the simulator
-#   tools/setup.sh test      install, build, run every test suite (what CI runs)
+#   tools/setup.sh test      install, build, run every test suite, then the cross
+#                            step below (what CI runs)
 #   tools/setup.sh deps      install only (Debian packages + Python venv)
 #   tools/setup.sh build     install and build only
-#   tools/setup.sh cross     cross-build for aarch64 and run the unit tests under qemu
+#   tools/setup.sh cross     cross-build everything for aarch64, run every unit test
+#                            and the default mission under qemu
+#   tools/setup.sh cross-ci  only the cross step of `test` (a subset, see below)
 #
 # Idempotent: packages already present are not reinstalled, the Python
 # virtual environment is rebuilt only when tools/requirements.txt changes, and
@@ -16,6 +19,9 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 PRESET="${UVMS_PRESET:-ci}"
 BUILD_DIR="${ROOT}/build/${PRESET}"
 VENV="${ROOT}/.venv"
+# Paths inside the checkout hash as relative paths, so that ccache serves
+# another clone of the same sources (CI builds a fresh clone elsewhere).
+export CCACHE_BASEDIR="${ROOT}"
 
 # Every Debian package the build, the tests and the tools need. LCM's
 # pkg-config file requires glib's -dev package; lcm.jar comes from liblcm-java
@@ -29,10 +35,43 @@ DEBIAN_PACKAGES=(
   python3 python3-venv python3-dev can-utils
 )
 
-# Only for `cross`: the aarch64 compilers and qemu-user. The target's
+# For `cross` and `test`: the aarch64 compilers and qemu-user. The target's
 # libraries come from a sysroot (tools/cross/make_sysroot.sh), never from
 # arm64 packages installed on the host.
 CROSS_PACKAGES=(gcc-aarch64-linux-gnu g++-aarch64-linux-gnu qemu-user)
+
+# The cross step of `test` (CI: 2 cores, the whole run well under 30 min).
+# Measured on the 2-core machine (docs/deployment.md, "CI"): the full cross
+# set of `cross` -- every suite, with debug information, and all 599 unit
+# tests under qemu (3.5-5 min, 80 % of it in seven suites: AprilTag
+# detection, the marker renderer, the simulator's plant, camera and
+# stepping, uvms_localize on a rendered dive, the solver's closed-loop runs)
+# -- takes 14-23 min from a cold ccache, too much next to the native 19.
+# This step builds, without debug information, the vehicle binary and the
+# suites of the code that runs in the control tick and on the vehicle's
+# buses -- libuvms, mission, apps/common, telemetry, apps/uvms_mission, the
+# CAN and serial drivers -- and runs them (518 tests) and the whole default
+# mission under qemu: 7.4 min from an empty ccache (build 6.0, tests 1.4),
+# 2.8 min from a warm one in a fresh clone, plus 40 s for the sysroot the
+# first time on a machine. The simulator, vision and uvms_localize suites
+# are left to `cross`: the mission run exercises that code on aarch64 (it
+# runs the plant, renders and detects the markers, fits the structure), and
+# its exit status requires every phase and every probe point.
+CROSS_CI_TARGETS=(
+  uvms_mission_exe bt_check bt_run
+  tests/libuvms/config/all tests/libuvms/model/all tests/libuvms/kinematics/all
+  tests/libuvms/tp/all tests/libuvms/force/all tests/libuvms/vehicle/all
+  tests/libuvms/control/all tests/libuvms/localization/all
+  tests/mission/bt/all tests/mission/nodes/all tests/mission/runtime/all tests/mission/trees/all
+  tests/apps/common/all tests/apps/telemetry/all tests/apps/uvms_mission/all
+  tests/drivers/can/all tests/drivers/serial/all
+)
+# Built with libuvms/tp but not run: 85 s of qemu for closed-loop runs the
+# mission repeats for real.
+CROSS_CI_EXCLUDE='^SolverClosedLoop\.'
+CROSS_CI_BUILD_DIR="${ROOT}/build/cross-ci"
+# Outside the checkout (tools/cross/make_sysroot.sh says why), shared by clones.
+SYSROOT="${XDG_CACHE_HOME:-${HOME}/.cache}/uvms/sysroot-arm64"
 
 log() { printf '\033[1m[setup]\033[0m %s\n' "$*"; }
 
@@ -71,9 +110,6 @@ setup_python_venv() {
 
 configure_and_build() {
   log "Build: preset ${PRESET} in ${BUILD_DIR}"
-  # Paths inside the checkout hash as relative paths, so that ccache serves
-  # another clone of the same sources (CI builds a fresh clone elsewhere).
-  export CCACHE_BASEDIR="${ROOT}"
   cmake --preset "${PRESET}" -S "${ROOT}" -DUVMS_PYTHON="${VENV}/bin/python" >/dev/null
   cmake --build --preset "${PRESET}"
 }
@@ -85,10 +121,28 @@ run_tests() {
 
 cross_build_and_test() {
   log "Cross: aarch64 sysroot, build and unit tests under qemu-user"
-  "${ROOT}/tools/cross/make_sysroot.sh" "${ROOT}/build/sysroot-arm64"
-  cmake --preset cross-aarch64 -S "${ROOT}" >/dev/null
+  "${ROOT}/tools/cross/make_sysroot.sh" "${SYSROOT}"
+  cmake --preset cross-aarch64 -S "${ROOT}" -DUVMS_SYSROOT="${SYSROOT}" >/dev/null
   cmake --build --preset cross-aarch64
   ctest --preset cross-aarch64
+}
+
+# Its own build folder, so that binaries left in build/cross-aarch64 by
+# `cross` are neither run stale nor make CI's set depend on what ran before.
+cross_ci() {
+  log "Cross (CI subset): aarch64 build of ${#CROSS_CI_TARGETS[@]} targets, tests under qemu-user"
+  "${ROOT}/tools/cross/make_sysroot.sh" "${SYSROOT}"
+  # Without -g: compiles take 20-45 % less time, links much less, and ccache
+  # serves a clone at another path (with -g it hashes the build folder, which
+  # the debug information records). GCC's machine code does not depend on -g,
+  # so the tests run the code the vehicle gets.
+  cmake --preset cross-aarch64 -S "${ROOT}" -B "${CROSS_CI_BUILD_DIR}" -DUVMS_SYSROOT="${SYSROOT}" \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -DNDEBUG" >/dev/null
+  cmake --build "${CROSS_CI_BUILD_DIR}" --target "${CROSS_CI_TARGETS[@]}"
+  # Suites not built register only a placeholder without labels: the label
+  # filter leaves them out.
+  ctest --test-dir "${CROSS_CI_BUILD_DIR}" -L '^(unit|cross)$' -E "${CROSS_CI_EXCLUDE}" \
+    --output-on-failure --no-tests=error -j2 --timeout 900
 }
 
 run_mission() {
@@ -101,11 +155,15 @@ main() {
   case "${what}" in
     deps) install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv ;;
     build) install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv; configure_and_build ;;
-    test) install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv; configure_and_build; run_tests ;;
+    test)
+      install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"
+      setup_python_venv; configure_and_build; run_tests; cross_ci
+      ;;
     mission) install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv; configure_and_build; run_mission "$@" ;;
     cross) install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"; cross_build_and_test ;;
+    cross-ci) install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"; cross_ci ;;
     *)
-      sed -n '2,12p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 2
       ;;
   esac

@@ -1,14 +1,19 @@
 # Cross-compiling uvms for a 64-bit ARM vehicle computer (Debian 12 arm64).
 #
 # The sysroot comes from tools/cross/make_sysroot.sh (default
-# build/sysroot-arm64, or -DUVMS_SYSROOT=...). Compilers are Debian's
+# ~/.cache/uvms/sysroot-arm64 as there, or -DUVMS_SYSROOT=...; never inside
+# the source tree, see make_sysroot.sh). Compilers are Debian's
 # gcc/g++-aarch64-linux-gnu; tests run on the host through qemu-user, which
 # CMake uses as CMAKE_CROSSCOMPILING_EMULATOR (so ctest and gtest discovery work).
 set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_SYSTEM_PROCESSOR aarch64)
 
-get_filename_component(_uvms_root "${CMAKE_CURRENT_LIST_DIR}/../.." ABSOLUTE)
-set(UVMS_SYSROOT "${_uvms_root}/build/sysroot-arm64" CACHE PATH "aarch64 sysroot (tools/cross/make_sysroot.sh)")
+if(DEFINED ENV{XDG_CACHE_HOME} AND NOT "$ENV{XDG_CACHE_HOME}" STREQUAL "")
+  set(_uvms_cache "$ENV{XDG_CACHE_HOME}")
+else()
+  set(_uvms_cache "$ENV{HOME}/.cache")
+endif()
+set(UVMS_SYSROOT "${_uvms_cache}/uvms/sysroot-arm64" CACHE PATH "aarch64 sysroot (tools/cross/make_sysroot.sh)")
 # try_compile projects re-read this file without our cache: pass it on.
 list(APPEND CMAKE_TRY_COMPILE_PLATFORM_VARIABLES UVMS_SYSROOT)
 if(NOT EXISTS "${UVMS_SYSROOT}/usr/include/stdio.h")

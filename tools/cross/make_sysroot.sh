@@ -2,7 +2,13 @@
 # Builds an aarch64 (Debian 12 arm64) sysroot for cross-compiling uvms,
 # WITHOUT touching the host's package database:
 #
-#   tools/cross/make_sysroot.sh [SYSROOT_DIR]     (default: build/sysroot-arm64)
+#   tools/cross/make_sysroot.sh [SYSROOT_DIR]
+#
+# Default: ~/.cache/uvms/sysroot-arm64 ($XDG_CACHE_HOME/uvms/...), outside
+# the checkout, the default of tools/cross/aarch64-linux-gnu.cmake too. Not in
+# the source tree: CMake refuses to export targets (find_package(uvms)) whose
+# include paths -- the sysroot's, for urdfdom and the others -- lie inside it;
+# and clones of the repository (CI's fresh clone) share one sysroot.
 #
 # Why not `dpkg --add-architecture arm64 && apt-get install ...:arm64`? In
 # Debian 12 the arm64 -dev packages of Ceres, LCM, yaml-cpp, urdfdom,
@@ -17,8 +23,13 @@
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-SYSROOT="$(realpath -m "${1:-${ROOT}/build/sysroot-arm64}")"
+SYSROOT="$(realpath -m "${1:-${XDG_CACHE_HOME:-${HOME}/.cache}/uvms/sysroot-arm64}")"
 WORK="${SYSROOT}.apt"
+if [[ "${SYSROOT}/" == "${ROOT}/"* ]]; then
+  echo "[sysroot] ${SYSROOT} is inside the source tree ${ROOT}: CMake cannot export" \
+    "targets with include paths there; choose a folder outside it" >&2
+  exit 2
+fi
 
 # The target's runtime and -dev packages (the same set tools/setup.sh installs
 # for the host build, minus host-only tools).
@@ -72,6 +83,9 @@ apt_private=(
   -o "APT::Architecture=arm64"
   -o "APT::Architectures=arm64"
   -o "Debug::NoLocking=1"
+  # The private folders belong to the caller (root's home is closed to the
+  # _apt user, which would make apt warn and download unsandboxed anyway).
+  -o "APT::Sandbox::User=$(id -un)"
 )
 apt-get "${apt_private[@]}" -qq update
 apt-get "${apt_private[@]}" -qq -y --download-only --no-install-recommends install "${PACKAGES[@]}"
