@@ -86,14 +86,6 @@ constexpr double kSurfacedDepth = 1.0;
 // floats up (5 N of net buoyancy lift it at about 6 cm/s).
 constexpr double kFloatUpTime = 600.0;
 
-std::string resolveAgainst(const std::string& file, const std::string& base_file) {
-  if (!file.empty() && file.front() == '/') {
-    return file;
-  }
-  const std::size_t slash = base_file.find_last_of('/');
-  return slash == std::string::npos ? file : base_file.substr(0, slash + 1) + file;
-}
-
 double wallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -216,8 +208,8 @@ int run(int argc, char** argv) {
   const uvms::ConfigNode sim_files = config["sim"];
   sim_files.expectOnly({"plant", "scenario"});
 
-  const uvms::ConfigNode telemetry_file = overrides.loadFile(
-      resolveAgainst(config.get<std::string>("telemetry"), options.config_path), "telemetry");
+  const uvms::ConfigNode telemetry_file =
+      overrides.loadFile(config["telemetry"].asPath(), "telemetry");
   telemetry_file.expectOnly({"telemetry"});
   uvms::TelemetryLogLocation log_location;
   uvms::TelemetryConfig telemetry_config =
@@ -226,14 +218,10 @@ int run(int argc, char** argv) {
   // The simulated plant has its own model: the "true" robot.
   const uvms::Model plant_model = uvms::buildModel(runtime_config.urdf, runtime_config.model);
   const uvms::drivers::sim::PlantParameters plant = uvms::drivers::sim::loadPlantParameters(
-      overrides.loadFile(resolveAgainst(sim_files.get<std::string>("plant"), options.config_path),
-                         "plant"),
-      plant_model);
+      overrides.loadFile(sim_files["plant"].asPath(), "plant"), plant_model);
   std::string scenario_path;
-  const uvms::drivers::sim::Scenario scenario =
-      loadScenario(options, overrides,
-                   resolveAgainst(sim_files.get<std::string>("scenario"), options.config_path),
-                   plant_model, plant, scenario_path);
+  const uvms::drivers::sim::Scenario scenario = loadScenario(
+      options, overrides, sim_files["scenario"].asPath(), plant_model, plant, scenario_path);
   const uvms::mission::LocalizerConfig localizer_config =
       uvms::mission::loadLocalizerConfig(runtime_config.localization, runtime_config.camera);
   if (const auto unused = overrides.unused(); !unused.empty()) {

@@ -40,28 +40,10 @@ ServoGroupParameters readServoGroup(const ConfigNode& node) {
   return group;
 }
 
-Eigen::VectorXd readTrim(const ConfigNode& node, const Model& model) {
-  std::vector<std::string> names;
-  for (int j : model.q_joints) {
-    names.push_back(model.joints[static_cast<std::size_t>(j)].name);
-  }
-  node.expectOnly(names);
-  Eigen::VectorXd q(model.nq);
-  for (int i = 0; i < model.nq; ++i) {
-    const Joint& joint = model.joints[static_cast<std::size_t>(model.q_joints[i])];
-    q[i] = node.getInRange(joint.name, joint.lower, joint.upper);
-  }
-  return q;
-}
-
 // A file named in `node` (a path relative to the file being read), which
 // must exist: a wrong path is reported where it is written.
-std::string referencedFile(const std::string& base_file, const ConfigNode& node) {
-  const std::filesystem::path p(node.as<std::string>());
-  const std::string path =
-      p.is_absolute()
-          ? p.string()
-          : (std::filesystem::path(base_file).parent_path() / p).lexically_normal().string();
+std::string referencedFile(const ConfigNode& node) {
+  const std::string path = node.asPath();
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
     node.fail("cannot open '" + path + "'");
@@ -76,7 +58,6 @@ PlantParameters loadPlantParameters(const std::string& path, const Model& model)
 }
 
 PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model) {
-  const std::string& path = root.sourceName();
   root.expectOnly({"integration", "vehicle", "thrusters", "arms", "probe_contact", "magnet",
                    "ft_sensor", "navigation", "camera"});
   PlantParameters plant;
@@ -89,7 +70,7 @@ PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model) 
   vehicle.expectOnly({"trim_configuration", "net_buoyancy", "metacentric_height",
                       "link_wet_weight_fraction", "hull_height", "added_mass", "linear_damping",
                       "quadratic_damping"});
-  plant.buoyancy.trim_configuration = readTrim(vehicle["trim_configuration"], model);
+  plant.buoyancy.trim_configuration = loadJointPositions(vehicle["trim_configuration"], model);
   plant.buoyancy.net_buoyancy = vehicle.getInRange("net_buoyancy", -1e4, 1e4);
   plant.buoyancy.metacentric_height = vehicle.getInRange("metacentric_height", 0.0, 5.0);
   plant.buoyancy.link_wet_weight_fraction =
@@ -102,7 +83,7 @@ PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model) 
   const ConfigNode thrusters = root["thrusters"];
   thrusters.expectOnly(
       {"layout", "time_constant", "max_rpm", "thrust_error", "feedback_rate", "timeout"});
-  plant.thrusters = loadThrusterLayout(referencedFile(path, thrusters["layout"]));
+  plant.thrusters = loadThrusterLayout(referencedFile(thrusters["layout"]));
   plant.thruster_time_constant = thrusters.getInRange("time_constant", 1e-3, 10.0);
   plant.thruster_max_rpm = thrusters.getInRange("max_rpm", 1.0, 1e5);
   const auto n = static_cast<int>(plant.thrusters.thrusters.size());
@@ -161,7 +142,7 @@ PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model) 
 
   const ConfigNode camera = root["camera"];
   camera.expectOnly({"config", "rate"});
-  plant.camera = loadCameraConfig(referencedFile(path, camera["config"])).model;
+  plant.camera = loadCameraConfig(referencedFile(camera["config"])).model;
   plant.camera_rate = camera.getInRange("rate", 0.1, 1000.0);
 
   // The dynamics must be well posed with these numbers: report it where
@@ -187,6 +168,20 @@ VehicleDynamicsParameters vehicleDynamicsParameters(const Model& model,
   p.linear_damping = plant.linear_damping;
   p.quadratic_damping = plant.quadratic_damping;
   return p;
+}
+
+Eigen::VectorXd loadJointPositions(const ConfigNode& node, const Model& model) {
+  std::vector<std::string> names;
+  for (int j : model.q_joints) {
+    names.push_back(model.joints[static_cast<std::size_t>(j)].name);
+  }
+  node.expectOnly(names);
+  Eigen::VectorXd q(model.nq);
+  for (int i = 0; i < model.nq; ++i) {
+    const Joint& joint = model.joints[static_cast<std::size_t>(model.q_joints[i])];
+    q[i] = node.getInRange(joint.name, joint.lower, joint.upper);
+  }
+  return q;
 }
 
 }  // namespace uvms::drivers::sim

@@ -72,6 +72,11 @@ PlantParameters loadPlantParameters(const std::string& path, const Model& model)
 /// paths resolve against the directory of `root.sourceName()`.
 PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model);
 
+/// Reads a configuration `{joint_name: position, ...}` naming every joint of
+/// `model`'s q (and no other), each within its URDF limits; returns it in q
+/// order. The plant's trim and the scenario's initial joints use it.
+Eigen::VectorXd loadJointPositions(const ConfigNode& node, const Model& model);
+
 /// The constant coefficients of the Fossen model for `plant` on `model`
 /// (M_RB from the URDF at the trim configuration).
 VehicleDynamicsParameters vehicleDynamicsParameters(const Model& model,

@@ -25,20 +25,6 @@ SimDevice readDevice(const ConfigNode& node) {
   node.fail("unknown device '" + name + "' (devices: " + list + ")");
 }
 
-Eigen::VectorXd readJoints(const ConfigNode& node, const Model& model) {
-  std::vector<std::string> names;
-  for (int j : model.q_joints) {
-    names.push_back(model.joints[static_cast<std::size_t>(j)].name);
-  }
-  node.expectOnly(names);
-  Eigen::VectorXd q(model.nq);
-  for (int i = 0; i < model.nq; ++i) {
-    const Joint& joint = model.joints[static_cast<std::size_t>(model.q_joints[i])];
-    q[i] = node.getInRange(joint.name, joint.lower, joint.upper);
-  }
-  return q;
-}
-
 MarkedCylinder readStructure(const ConfigNode& node) {
   node.expectOnly({"centre", "radius", "reference_depth", "markers"});
   MarkedCylinder cylinder;
@@ -198,7 +184,7 @@ Scenario loadScenario(const ConfigNode& root, const Model& model, const PlantPar
   const ConfigNode initial = root["initial_state"];
   initial.expectOnly({"vehicle", "joints"});
   scenario.initial_pose = loadPose(initial["vehicle"]);
-  scenario.initial_q = readJoints(initial["joints"], model);
+  scenario.initial_q = loadJointPositions(initial["joints"], model);
 
   scenario.structure = readStructure(root["structure"]);
   const auto current = root.getNumbers("current", 3);

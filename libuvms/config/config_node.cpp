@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -59,6 +60,14 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& source_
   } catch (const YAML::Exception& e) {
     throw ConfigError(position(source_name, e.mark) + ": YAML syntax error: " + e.msg);
   }
+}
+
+std::string ConfigNode::asPath() const {
+  const std::filesystem::path file = as<std::string>();
+  if (file.is_absolute()) {
+    return file.lexically_normal().string();
+  }
+  return (std::filesystem::path(source_name_).parent_path() / file).lexically_normal().string();
 }
 
 std::string ConfigNode::where() const {

@@ -48,6 +48,10 @@ class ConfigNode {
   /// This scalar converted to T; a wrong type is an error naming the key.
   template <typename T>
   T as() const;
+  /// This scalar as a file path: a relative one is resolved against the
+  /// folder of the file the node came from (configuration files name each
+  /// other relative to themselves), and normalized.
+  std::string asPath() const;
   /// Shorthands for required (and optional, with an explicit default) keys.
   template <typename T>
   T get(const std::string& key) const {

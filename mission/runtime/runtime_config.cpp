@@ -1,22 +1,8 @@
 #include "mission/runtime/runtime_config.hpp"
 
 #include <cmath>
-#include <filesystem>
 
 namespace uvms::mission {
-namespace {
-
-std::string resolve(const ConfigNode& node, const std::string& key) {
-  const std::filesystem::path file = node.get<std::string>(key);
-  if (file.is_absolute()) {
-    return file.string();
-  }
-  return (std::filesystem::path(node.sourceName()).parent_path() / file)
-      .lexically_normal()
-      .string();
-}
-
-}  // namespace
 
 const std::vector<std::string>& runtimeConfigScopes() {
   static const std::vector<std::string> scopes{"task_priority", "controllers", "trajectories",
@@ -32,10 +18,10 @@ RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& o
   const ConfigNode files = root["files"];
   files.expectOnly({"urdf", "model", "task_priority", "controllers", "trajectories", "force",
                     "thrusters", "vehicle_controller", "camera", "localization"});
-  config.urdf = resolve(files, "urdf");
-  config.model = resolve(files, "model");
+  config.urdf = files["urdf"].asPath();
+  config.model = files["model"].asPath();
   const auto load = [&](const std::string& key) {
-    return overrides.loadFile(resolve(files, key), key);
+    return overrides.loadFile(files[key].asPath(), key);
   };
   config.task_priority = load("task_priority");
   config.controllers = load("controllers");

@@ -85,5 +85,16 @@ TEST(ConfigNode, MissingFileIsAnError) {
               HasSubstr("/nonexistent/x.yaml: cannot open"));
 }
 
+// Files name each other relative to themselves; absolute paths stay.
+TEST(ConfigNode, PathsResolveAgainstTheFolderOfTheirFile) {
+  const ConfigNode root = ConfigNode::parse(
+      "near: plant.yaml\nup: ../girona1000.urdf\nabsolute: /opt/uvms/x.yaml\nnumber: [1]\n",
+      "/etc/uvms/sim/scenario.yaml");
+  EXPECT_EQ(root["near"].asPath(), "/etc/uvms/sim/plant.yaml");
+  EXPECT_EQ(root["up"].asPath(), "/etc/uvms/girona1000.urdf");
+  EXPECT_EQ(root["absolute"].asPath(), "/opt/uvms/x.yaml");
+  EXPECT_THROW(root["number"].asPath(), ConfigError);
+}
+
 }  // namespace
 }  // namespace uvms
