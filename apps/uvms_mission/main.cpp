@@ -4,7 +4,6 @@
 // telemetry, and the world then moves by one period; the tree ticks every
 // control_rate / tree_rate control ticks.
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -85,10 +84,6 @@ constexpr double kSurfacedDepth = 1.0;
 // [s] how long a vehicle left with its thrusters off is followed as it
 // floats up (5 N of net buoyancy lift it at about 6 cm/s).
 constexpr double kFloatUpTime = 600.0;
-
-double wallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 struct Options {
   std::string config_path;
@@ -260,17 +255,15 @@ int run(int argc, char** argv) {
               << "), tree " << options.tree_path << "\nlog: " << log_path << std::endl;
   }
 
-  std::optional<uvms::apps::SteadyClock> wall;
-  std::optional<uvms::apps::ClockNanosleepSleeper> sleeper;
+  const uvms::apps::SteadyClock wall;
+  uvms::apps::ClockNanosleepSleeper sleeper(wall);
   std::optional<uvms::apps::PeriodicTimer> timer;
   if (options.realtime) {
     uvms::apps::applyRealtimePolicy(options.realtime_policy);
-    wall.emplace();
-    sleeper.emplace(*wall);
-    timer.emplace(*wall, *sleeper, runtime.controlPeriod());
+    timer.emplace(wall, sleeper, runtime.controlPeriod());
   }
 
-  const double wall_start = wallSeconds();
+  const double wall_start = wall.now();
   const double dt = runtime.controlPeriod();
   const long ticks_per_tree = std::lround(runtime_config.control_rate / runtime_config.tree_rate);
   runtime.start(sim.clock().now());
@@ -292,7 +285,7 @@ int run(int argc, char** argv) {
     monitor_tick.probe_point = runtime.probePoint();
     monitor_tick.touching = state.touching;
     monitor_tick.force = state.contact_force;
-    monitor_tick.desired_force = runtime.contactReport().desired_force;
+    monitor_tick.desired_force = state.desired_force;
     monitor_tick.fault = state.status == uvms::mission::TickStatus::kOk
                              ? nullptr
                              : uvms::mission::toString(state.status);
@@ -344,7 +337,7 @@ int run(int argc, char** argv) {
     summary.reason =
         summary.recovered ? "a phase failed and the recovery ran" : "the mission tree failed";
   }
-  summary.wall_time = wallSeconds() - wall_start;
+  summary.wall_time = wall.now() - wall_start;
   summary.final_depth = sim.plant().state().position.z();
   summary.surfaced = summary.final_depth <= kSurfacedDepth;
   summary.scenario = scenario_path;

@@ -153,6 +153,7 @@ void VehicleRuntime::controlTick(double now) noexcept {
   state_.ft_raw = devices_.ft.sample().wrench;
   const ContactForceOutput& contact = contact_.update(data_, state_.ft_raw, touch_target_, dt_);
   state_.contact_force = contact.contact.tip[2];
+  state_.desired_force = desired_force_;
   settled_time_ =
       touching_ && contact.admittance.force_within_tolerance ? settled_time_ + dt_ : 0.0;
   if (touching_) {

@@ -62,6 +62,7 @@ struct TickState {
   Eigen::VectorXd thruster_setpoints;
   double surge_acceleration = 0.0;  ///< filtered d(surge)/dt [m/s^2]
   double contact_force = 0.0;       ///< [N] along the probe axis
+  double desired_force = 0.0;       ///< [N] of the current (or last) touch
   bool touching = false;            ///< a compliant touch is active
 };
 

@@ -169,6 +169,8 @@ TEST_F(Fixture, AFaultedDeviceStopsAllMotion) {
 TEST_F(Fixture, ContactSwapsTheProbeTasks) {
   runtime.controlTick(0.01);
   runtime.beginContact(Eigen::Isometry3d::Identity(), 20.0);
+  runtime.controlTick(0.02);
+  EXPECT_DOUBLE_EQ(runtime.state().desired_force, 20.0);
   EXPECT_TRUE(runtime.taskReport("bravo_ee_compliant_pose").enabled);
   EXPECT_FALSE(runtime.taskReport("bravo_ee_pose").enabled);
   EXPECT_TRUE(runtime.contactReport().active);
