@@ -3,9 +3,15 @@
 #include <cmath>
 #include <string>
 
+#include "apps/common/config_paths.hpp"
 #include "libuvms/kinematics/forward_kinematics.hpp"
 
 namespace uvms::apps {
+
+Model loadModel(const CommandLine& cli, const std::string& model_option) {
+  return buildModel(cli.value("--urdf", defaultConfigFile("girona1000.urdf")),
+                    cli.value(model_option, defaultConfigFile("girona1000_model.yaml")));
+}
 
 Configuration parseConfiguration(const CommandLine& cli, const Model& model) {
   if (!cli.has("--pose")) {

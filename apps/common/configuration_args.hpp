@@ -1,7 +1,9 @@
 #pragma once
 
-// The `--pose X Y Z QW QX QY QZ --q Q1..QN [--piston P]` arguments shared by
-// the apps that evaluate the robot at one configuration (uvms_kin, uvms_tp).
+// The robot on the command line: `--urdf FILE` and the model YAML option
+// (uvms_kin, uvms_tp, uvms_hw), and the `--pose X Y Z QW QX QY QZ --q Q1..QN
+// [--piston P]` arguments of the apps that evaluate it at one configuration
+// (uvms_kin, uvms_tp).
 
 #include <Eigen/Geometry>
 
@@ -15,6 +17,10 @@ struct Configuration {
   Eigen::Isometry3d vehicle_pose = Eigen::Isometry3d::Identity();
   Eigen::VectorXd q;
 };
+
+/// The model from `--urdf` and `model_option` ("--config" or "--model"),
+/// each defaulting to the Girona1000's file in the configuration folder.
+Model loadModel(const CommandLine& cli, const std::string& model_option);
 
 /// Reads --pose (unit quaternion, body to NED), --q (the arm joints in zeta
 /// order) and --piston (auxiliary joints, default 0); UsageError otherwise.

@@ -14,6 +14,7 @@
 #include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
 #include "apps/common/config_paths.hpp"
+#include "apps/common/configuration_args.hpp"
 #include "apps/uvms_hw/bringup.hpp"
 #include "drivers/serial/transport_error.hpp"
 #include "libuvms/config/config_node.hpp"
@@ -70,9 +71,7 @@ int run(int argc, char** argv) {
   options.duration = number("--duration", 2.0, 0.0, 600.0);
   options.deadman = number("--deadman", 0.5, -1.0, 60.0);
 
-  const uvms::Model model = uvms::buildModel(
-      cli.value("--urdf", uvms::apps::defaultConfigFile("girona1000.urdf")),
-      cli.value("--model", uvms::apps::defaultConfigFile("girona1000_model.yaml")));
+  const uvms::Model model = uvms::apps::loadModel(cli, "--model");
   const std::string config_file =
       cli.value("--config", uvms::apps::defaultConfigFile("girona1000_hw.yaml"));
   if (command != "list" && command != "jog" && command != "spin") {

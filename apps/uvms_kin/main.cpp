@@ -10,7 +10,6 @@
 
 #include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
-#include "apps/common/config_paths.hpp"
 #include "apps/common/configuration_args.hpp"
 #include "apps/common/json_writer.hpp"
 #include "libuvms/config/config_node.hpp"
@@ -51,9 +50,7 @@ int run(int argc, char** argv) {
   if (!cli.positional().empty()) {
     throw UsageError("unexpected argument '" + cli.positional().front() + "'");
   }
-  const uvms::Model model = uvms::buildModel(
-      cli.value("--urdf", uvms::apps::defaultConfigFile("girona1000.urdf")),
-      cli.value("--config", uvms::apps::defaultConfigFile("girona1000_model.yaml")));
+  const uvms::Model model = uvms::apps::loadModel(cli, "--config");
 
   if (cli.has("--list-frames")) {
     for (const auto& frame : model.frames) {

@@ -173,9 +173,7 @@ int run(int argc, char** argv) {
   if (!cli.positional().empty()) {
     throw UsageError("unexpected argument '" + cli.positional().front() + "'");
   }
-  const uvms::Model model = uvms::buildModel(
-      cli.value("--urdf", uvms::apps::defaultConfigFile("girona1000.urdf")),
-      cli.value("--config", uvms::apps::defaultConfigFile("girona1000_model.yaml")));
+  const uvms::Model model = uvms::apps::loadModel(cli, "--config");
   const uvms::TaskHierarchy hierarchy = uvms::loadTaskHierarchy(
       model, cli.value("--tasks", uvms::apps::defaultConfigFile("girona1000_tp.yaml")));
 
