@@ -22,6 +22,10 @@ VENV="${ROOT}/.venv"
 # Paths inside the checkout hash as relative paths, so that ccache serves
 # another clone of the same sources (CI builds a fresh clone elsewhere).
 export CCACHE_BASEDIR="${ROOT}"
+# With -g, ccache would also hash the build folder (the debug information
+# records it), so a clone elsewhere would miss every object: the compilation
+# folder in a cached object's debug information may then name another clone.
+export CCACHE_NOHASHDIR=1
 
 # Every Debian package the build, the tests and the tools need. LCM's
 # pkg-config file requires glib's -dev package; lcm.jar comes from liblcm-java
