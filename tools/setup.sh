@@ -112,11 +112,21 @@ setup_python_venv() {
   echo "${want}" >"${stamp}"
 }
 
+# configure_and_build [TARGET...]: everything, or only the targets named
+# (and what they need).
 configure_and_build() {
-  log "Build: preset ${PRESET} in ${BUILD_DIR}"
+  log "Build: preset ${PRESET} in ${BUILD_DIR}${1:+ (targets: $*)}"
   cmake --preset "${PRESET}" -S "${ROOT}" -DUVMS_PYTHON="${VENV}/bin/python" >/dev/null
-  cmake --build --preset "${PRESET}"
+  if (($# > 0)); then
+    cmake --build --preset "${PRESET}" --target "$@"
+  else
+    cmake --build --preset "${PRESET}"
+  fi
 }
+
+# What `mission` needs: the vehicle binary and the Python LCM types of the
+# report (not the tests, the benchmarks or the other tools).
+MISSION_TARGETS=(uvms_mission_exe uvms_lcmtypes_python)
 
 run_tests() {
   log "Tests: ctest --preset ${PRESET}"
@@ -163,7 +173,10 @@ main() {
       install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"
       setup_python_venv; configure_and_build; run_tests; cross_ci
       ;;
-    mission) install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv; configure_and_build; run_mission "$@" ;;
+    mission)
+      install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv
+      configure_and_build "${MISSION_TARGETS[@]}"; run_mission "$@"
+      ;;
     cross) install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"; cross_build_and_test ;;
     cross-ci) install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"; cross_ci ;;
     *)

@@ -2,7 +2,7 @@
 # default configuration paths, and the vehicle's real-time support (steady
 # clock, periodic timer with overrun detection, SCHED_FIFO/affinity/mlockall).
 add_library(uvms_app_common STATIC app_main.cpp cli.cpp json_writer.cpp config_paths.cpp configuration_args.cpp
-  steady_clock.cpp periodic_timer.cpp realtime_policy.cpp)
+  steady_clock.cpp thread_cpu_clock.cpp periodic_timer.cpp realtime_policy.cpp)
 target_include_directories(uvms_app_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(uvms_app_common PUBLIC uvms::core Threads::Threads)
 target_compile_definitions(uvms_app_common PRIVATE

@@ -20,6 +20,21 @@ rates:
   control: 100.0   # [Hz] DESIGN.md section 4
   tree: 10.0       # [Hz]
 
+# Which task, controller and joint plays which part in the runtime (names
+# of the files above; each is checked when the runtime is built).
+roles:
+  tasks:
+    vehicle_position: auv_position        # held where the vehicle starts
+    vehicle_heading: auv_heading
+    vehicle_velocity: auv_velocity        # the attachment test's backwards push
+    probe_pose: bravo_ee_pose             # holds the probe between touches
+    probe_compliant_pose: bravo_ee_compliant_pose  # driven by the admittance
+  arms:
+    eca: {velocity_controller: eca_velocity, trajectory_controller: eca_trajectory}
+    bravo: {velocity_controller: bravo_velocity, trajectory_controller: bravo_trajectory}
+  piston: {joint: eca_piston, controller: eca_piston_position}
+  startup_controllers: [eca_velocity, bravo_velocity, eca_piston_position]
+
 # Docking contact detector: low-pass cut-off of the surge-velocity derivative [Hz].
 contact_filter_cutoff: 2.0
 # Probe-tip desired frame behind the surface during a touch [m].

@@ -16,12 +16,12 @@
 #include "apps/common/json_writer.hpp"
 #include "drivers/vision/camera_model.hpp"
 #include "drivers/vision/frame_recording.hpp"
-#include "drivers/vision/tag_detector.hpp"
 #include "libuvms/config/config_node.hpp"
 #include "libuvms/localization/cylinder_fit.hpp"
 #include "libuvms/localization/marker_map.hpp"
 #include "libuvms/localization/setpoints.hpp"
 #include "mission/runtime/localizer_config.hpp"
+#include "mission/runtime/marker_collector.hpp"
 
 namespace {
 
@@ -79,12 +79,7 @@ int run(int argc, char** argv) {
   const std::vector<uvms::drivers::RecordedFrame> frames =
       uvms::drivers::loadFrameRecording(frames_path);
 
-  uvms::drivers::TagDetector detector(camera.model, camera.tag_size, config.detector);
-  uvms::MarkerMap map(config.marker_map, camera.model.body_T_camera);
-  std::vector<uvms::drivers::TagDetection> detections;
-  std::vector<uvms::MarkerObservation> observations;
-  int detected = 0;
-  int accepted = 0;
+  uvms::mission::MarkerCollector collector(config);
   for (const uvms::drivers::RecordedFrame& frame : frames) {
     const std::string where = frames_path + ":" + std::to_string(frame.line) + ": ";
     const cv::Mat image = cv::imread(frame.image_path, cv::IMREAD_GRAYSCALE);
@@ -97,15 +92,12 @@ int run(int argc, char** argv) {
                                           std::to_string(camera.model.width) + "x" +
                                           std::to_string(camera.model.height));
     }
-    detector.detect(image, detections);
-    observations.clear();
-    for (const auto& detection : detections) {
-      observations.push_back(uvms::drivers::toObservation(detection));
+    if (!collector.add(image, frame.world_T_body).pose_valid) {
+      throw uvms::drivers::RecordingError(where + "the recorded body pose is not a valid pose");
     }
-    detected += static_cast<int>(detections.size());
-    accepted += map.add(frame.world_T_body, observations).accepted;
   }
 
+  const uvms::MarkerMap& map = collector.map();
   const std::vector<uvms::MarkerEstimate> markers = map.estimates();
   const uvms::CylinderFit fit = uvms::fitCylinder(markers, config.cylinder);
 
@@ -113,8 +105,8 @@ int run(int argc, char** argv) {
   json.beginObject();
   json.key("status").value(fit.ok() ? "ok" : "failed");
   json.key("frames").value(static_cast<int>(frames.size()));
-  json.key("detections").value(detected);
-  json.key("accepted_detections").value(accepted);
+  json.key("detections").value(collector.detectionsTotal());
+  json.key("accepted_detections").value(collector.acceptedTotal());
   json.key("trusted_markers").value(map.trustedCount());
   for (const bool trusted : {true, false}) {
     json.key(trusted ? "markers" : "untrusted_markers").beginArray();

@@ -1,8 +1,8 @@
-// uvms_mission: the vehicle binary. Runs the CP-survey behaviour tree over
-// the control stack (DESIGN.md section 4), on the built-in simulator in
-// lock-step: each control tick reads the devices, controls, publishes
-// telemetry, and the world then moves by one period; the tree ticks every
-// control_rate / tree_rate control ticks.
+// uvms_mission: the vehicle binary. Parses its options, validates every
+// input, and wires the CP-survey behaviour tree, the control stack and the
+// simulator into mission/runtime's MissionLoop (which owns the fixed-rate
+// loop: control tick, tree tick, telemetry, monitor), then writes the
+// summary.
 
 #include <filesystem>
 #include <fstream>
@@ -16,12 +16,15 @@
 #include "apps/common/periodic_timer.hpp"
 #include "apps/common/realtime_policy.hpp"
 #include "apps/common/steady_clock.hpp"
+#include "apps/common/thread_cpu_clock.hpp"
 #include "apps/telemetry/bt_telemetry_observer.hpp"
 #include "apps/telemetry/telemetry_config.hpp"
 #include "apps/telemetry/telemetry_publisher.hpp"
 #include "apps/uvms_mission/mission_monitor.hpp"
+#include "apps/uvms_mission/mission_recorder.hpp"
 #include "apps/uvms_mission/mission_summary.hpp"
 #include "apps/uvms_mission/mission_telemetry.hpp"
+#include "apps/uvms_mission/sim_loop_driver.hpp"
 #include "drivers/sim/plant_parameters.hpp"
 #include "drivers/sim/scenario.hpp"
 #include "drivers/sim/simulator.hpp"
@@ -29,6 +32,8 @@
 #include "mission/bt/tree.hpp"
 #include "mission/nodes/mission_nodes.hpp"
 #include "mission/runtime/camera_structure_localizer.hpp"
+#include "mission/runtime/mission_loop.hpp"
+#include "mission/runtime/mission_progress.hpp"
 #include "mission/runtime/runtime_config.hpp"
 #include "mission/runtime/vehicle_runtime.hpp"
 
@@ -228,14 +233,20 @@ int run(int argc, char** argv) {
   uvms::mission::CameraStructureLocalizer localizer(
       localizer_config,
       [&sim](uvms::drivers::CameraFrame& frame) { return sim.camera().tryGrab(frame); });
-  const uvms::mission::VehicleDevices devices{sim.ecaArm(),    sim.bravoArm(),    sim.piston(),
-                                              sim.thrusters(), sim.forceTorque(), sim.navigation()};
+  uvms::mission::VehicleDevices devices;
+  devices.joints = {&sim.ecaArm(), &sim.bravoArm(), &sim.piston()};
+  devices.thrusters = &sim.thrusters();
+  devices.ft = &sim.forceTorque();
+  devices.navigation = &sim.navigation();
   uvms::mission::VehicleRuntime runtime(runtime_config, devices, localizer);
+  uvms::mission::MissionProgress mission_progress;
 
   uvms::bt::NodeFactory factory;
-  uvms::mission::registerMissionNodes(factory, runtime);
+  uvms::mission::registerMissionNodes(factory);
+  const uvms::bt::Bindings bindings = uvms::mission::missionBindings(
+      {runtime, runtime, runtime, runtime, runtime, runtime, mission_progress});
   const std::unique_ptr<uvms::bt::Tree> tree =
-      uvms::bt::loadTree(options.tree_path, factory, sim.clock());
+      uvms::bt::loadTree(options.tree_path, factory, sim.clock(), bindings);
   tree->blackboard().set("feedforward_factor", feedforward_factor);
   tree->blackboard().set("contact_force", contact_force);
   tree->blackboard().set("contact_threshold", contact_threshold);
@@ -245,11 +256,15 @@ int run(int argc, char** argv) {
   const std::string log_path = std::filesystem::absolute(publisher.logPath()).string();
   uvms::BtTelemetryObserver bt_telemetry(publisher);
   tree->addObserver(bt_telemetry);
-  uvms::apps::MissionTelemetry telemetry(publisher, runtime, localizer, contact_threshold);
-  const uvms::AdmittanceParams& admittance = runtime.contactForce().admittance().params();
+  uvms::apps::MissionTelemetry telemetry(publisher, runtime, mission_progress, localizer,
+                                         contact_threshold);
+  const uvms::AdmittanceParams& admittance =
+      runtime.pipeline().contact().controller().admittance().params();
   uvms::apps::MissionMonitor monitor(admittance.force_tolerance, /*settle_window=*/1.0,
                                      runtime.controlPeriod(), progress);
   tree->addObserver(monitor);
+  uvms::apps::MissionRecorder recorder(runtime, mission_progress, telemetry, monitor, publisher,
+                                       &sim.magnetEvents());
   if (progress != nullptr) {
     *progress << "uvms_mission: scenario " << scenario_path << " (seed " << scenario.seed
               << "), tree " << options.tree_path << "\nlog: " << log_path << std::endl;
@@ -262,59 +277,16 @@ int run(int argc, char** argv) {
     uvms::apps::applyRealtimePolicy(options.realtime_policy);
     timer.emplace(wall, sleeper, runtime.controlPeriod());
   }
+  uvms::apps::SimLoopDriver driver(sim, timer ? &*timer : nullptr);
+  const uvms::apps::ThreadCpuClock cpu_clock;
+  uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu_clock, runtime_config.tree_rate,
+                                  options.max_time);
+  loop.addObserver(recorder);
 
   const double wall_start = wall.now();
+  const uvms::mission::LoopResult result = loop.run();
+  recorder.flushEvents();
   const double dt = runtime.controlPeriod();
-  const long ticks_per_tree = std::lround(runtime_config.control_rate / runtime_config.tree_rate);
-  runtime.start(sim.clock().now());
-  uvms::bt::Status status = uvms::bt::Status::Running;
-  std::size_t magnet_events_seen = 0;
-  bool timed_out = false;
-  for (long tick = 0; status == uvms::bt::Status::Running; ++tick) {
-    if (timer) {
-      timer->waitNextTick();
-    }
-    const double now = sim.clock().now();
-    runtime.controlTick(now);
-    const uvms::mission::TickState& state = runtime.state();
-    localizer.recordPose(now, state.vehicle_pose);
-    telemetry.publishTick(now);
-    uvms::apps::MonitorTick monitor_tick;
-    monitor_tick.time = now;
-    monitor_tick.phase = runtime.phase();
-    monitor_tick.probe_point = runtime.probePoint();
-    monitor_tick.touching = state.touching;
-    monitor_tick.force = state.contact_force;
-    monitor_tick.desired_force = state.desired_force;
-    monitor_tick.fault = state.status == uvms::mission::TickStatus::kOk
-                             ? nullptr
-                             : uvms::mission::toString(state.status);
-    monitor_tick.device = state.faulted_device;
-    monitor_tick.device_reason = state.fault_reason;
-    monitor.recordTick(monitor_tick);
-    if (tick % ticks_per_tree == 0) {
-      status = tree->tick();
-      telemetry.publishLocalization(now);
-      monitor.setPlannedProbePoints(static_cast<int>(runtime.structureFix().probes.size()));
-    }
-    for (; magnet_events_seen < sim.magnetEvents().size(); ++magnet_events_seen) {
-      const auto& event = sim.magnetEvents()[magnet_events_seen];
-      monitor.recordMagnetEvent(event.time, uvms::drivers::sim::toString(event.type), event.tension,
-                                event.moment);
-    }
-    for (; !monitor.events().empty(); monitor.events().pop_front()) {
-      const auto& event = monitor.events().front();
-      publisher.publishMissionEvent(event.time, event.kind, runtime.phase(), runtime.probePoint(),
-                                    event.text);
-    }
-    if (status == uvms::bt::Status::Running && now >= options.max_time) {
-      tree->halt();
-      timed_out = true;
-      status = uvms::bt::Status::Failure;
-    }
-    sim.step(dt);
-  }
-  runtime.stop();
   // A mission that ended below the surface (time limit, or a recovery that
   // could not finish its ascent) leaves the thrusters off: the vehicle is
   // trimmed positively buoyant and floats up, the fail-safe of the vehicle.
@@ -328,12 +300,13 @@ int run(int argc, char** argv) {
     }
   }
   const double end_time = sim.clock().now();
+  const bool succeeded = result.status == uvms::bt::Status::Success;
 
   uvms::apps::MissionSummary& summary = monitor.finish(end_time);
-  summary.outcome = status == uvms::bt::Status::Success ? "succeeded" : "failed";
-  if (timed_out) {
+  summary.outcome = succeeded ? "succeeded" : "failed";
+  if (result.timed_out) {
     summary.reason = "mission time limit of " + std::to_string(options.max_time) + " s reached";
-  } else if (status != uvms::bt::Status::Success) {
+  } else if (!succeeded) {
     summary.reason =
         summary.recovered ? "a phase failed and the recovery ran" : "the mission tree failed";
   }
@@ -342,15 +315,23 @@ int run(int argc, char** argv) {
   summary.surfaced = summary.final_depth <= kSurfacedDepth;
   summary.scenario = scenario_path;
   summary.seed = static_cast<long long>(scenario.seed);
+  summary.tick_cpu_median = result.tick_cpu.median;
+  summary.tick_cpu_p99 = result.tick_cpu.p99;
+  summary.tick_cpu_max = result.tick_cpu.max;
   if (timer) {
     summary.overruns = static_cast<long>(timer->overruns());
     summary.worst_lateness = timer->worstLateness();
   }
-  publisher.publishMissionEvent(
-      end_time,
-      status == uvms::bt::Status::Success ? uvms::MissionEventKind::kInfo
-                                          : uvms::MissionEventKind::kAbort,
-      runtime.phase(), runtime.probePoint(), "mission " + summary.outcome);
+  if (publisher.publishMissionEvent(
+          end_time, succeeded ? uvms::MissionEventKind::kInfo : uvms::MissionEventKind::kAbort,
+          mission_progress.phase(), mission_progress.probePoint(),
+          "mission " + summary.outcome) != uvms::PublishStatus::kQueued) {
+    summary.errors.push_back("the mission log refused the final mission event");
+  }
+  if (const std::size_t refused = recorder.refusedEvents() + telemetry.refused(); refused > 0) {
+    summary.errors.push_back(std::to_string(refused) +
+                             " telemetry sample(s) or event(s) refused by the publisher");
+  }
   publisher.stop();
   summary.log_path = log_path;
   uvms::apps::printSummary(summary, std::cout);
@@ -361,7 +342,7 @@ int run(int argc, char** argv) {
       throw std::runtime_error("cannot write the summary to '" + *options.summary_path + "'");
     }
   }
-  return status == uvms::bt::Status::Success ? 0 : kMissionFailed;
+  return succeeded ? 0 : kMissionFailed;
 }
 
 }  // namespace

@@ -65,6 +65,11 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
   json.key("tick_faults").value(s.tick_faults);
   json.key("first_fault").value(s.first_fault);
   json.key("errors").value(s.errors);
+  json.key("tick_cpu").beginObject();
+  json.key("median").value(s.tick_cpu_median);
+  json.key("p99").value(s.tick_cpu_p99);
+  json.key("max").value(s.tick_cpu_max);
+  json.endObject();
   json.key("overruns").value(static_cast<double>(s.overruns));
   json.key("worst_lateness").value(s.worst_lateness);
   json.key("log_path").value(s.log_path);
@@ -110,6 +115,8 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
   }
   out << "mission time " << s.mission_time << " s (" << s.wall_time << " s real), final depth "
       << std::setprecision(2) << s.final_depth << " m" << (s.surfaced ? " (surfaced)" : "") << '\n';
+  out << std::setprecision(1) << "control tick CPU time: median " << s.tick_cpu_median * 1e6
+      << " us, p99 " << s.tick_cpu_p99 * 1e6 << " us, max " << s.tick_cpu_max * 1e6 << " us\n";
   if (s.overruns > 0 || s.worst_lateness > 0.0) {
     out << "overruns: " << s.overruns << ", worst lateness " << s.worst_lateness * 1e3 << " ms\n";
   }

@@ -66,6 +66,10 @@ struct MissionSummary {
   std::string first_fault;
   std::vector<std::string> errors;  ///< BT runtime errors and failure messages
   std::string log_path;
+  /// CPU time of the control tick over the run (the thread's CPU clock) [s].
+  double tick_cpu_median = 0.0;
+  double tick_cpu_p99 = 0.0;
+  double tick_cpu_max = 0.0;
   long overruns = 0;            ///< control-period overruns (vehicle clock)
   double worst_lateness = 0.0;  ///< [s]
   std::string scenario;

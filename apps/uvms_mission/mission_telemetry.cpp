@@ -15,62 +15,74 @@ TelemetryVec3 positionOf(const Eigen::Isometry3d& pose) noexcept {
 
 MissionTelemetry::MissionTelemetry(TelemetryPublisher& publisher,
                                    const mission::VehicleRuntime& runtime,
+                                   const mission::MissionProgress& progress,
                                    const mission::CameraStructureLocalizer& localizer,
                                    double contact_threshold)
     : publisher_(publisher),
       runtime_(runtime),
+      progress_(progress),
       localizer_(localizer),
       contact_threshold_(contact_threshold),
-      magnet_frame_(runtime.model().roleFrame("magnet")),
-      probe_frame_(runtime.model().roleFrame("probe_tip")) {}
+      magnet_frame_(runtime.pipeline().model().roleFrame("magnet")),
+      probe_frame_(runtime.pipeline().model().roleFrame("probe_tip")) {}
+
+template <typename Sample>
+void MissionTelemetry::send(double now, const Sample& sample) noexcept {
+  const PublishStatus status = publisher_.publish(now, sample);
+  if (status != PublishStatus::kQueued && status != PublishStatus::kNotDue) {
+    ++refused_;
+  }
+}
 
 void MissionTelemetry::publishTick(double now) noexcept {
   const mission::TickState& state = runtime_.state();
-  const Model& model = runtime_.model();
+  const mission::SensedState& sensed = state.sensed;
+  const mission::ControlPipeline& pipeline = runtime_.pipeline();
+  const Model& model = pipeline.model();
 
   VehicleStateSample vehicle;
-  vehicle.position = positionOf(state.vehicle_pose);
-  vehicle.orientation = quaternionOf(state.vehicle_pose);
-  vehicle.velocity = toTelemetry(state.vehicle_velocity);
-  publisher_.publish(now, vehicle);
+  vehicle.position = positionOf(sensed.vehicle_pose);
+  vehicle.orientation = quaternionOf(sensed.vehicle_pose);
+  vehicle.velocity = toTelemetry(sensed.vehicle_velocity);
+  send(now, vehicle);
 
   joints_.count = 0;
   for (int i = 0; i < model.nq; ++i) {
     joints_.add(
         model.joints[static_cast<std::size_t>(model.q_joints[static_cast<std::size_t>(i)])].name,
-        state.q[i], state.qdot[i], state.effort[i]);
+        sensed.q[i], sensed.qdot[i], sensed.effort[i]);
   }
-  publisher_.publish(now, joints_);
+  send(now, joints_);
 
   ToolPosesSample tools;
-  const Data& data = runtime_.data();
+  const Data& data = pipeline.data();
   tools.eca_position = positionOf(data.oMf[static_cast<std::size_t>(magnet_frame_)]);
   tools.eca_orientation = quaternionOf(data.oMf[static_cast<std::size_t>(magnet_frame_)]);
   tools.probe_position = positionOf(data.oMf[static_cast<std::size_t>(probe_frame_)]);
   tools.probe_orientation = quaternionOf(data.oMf[static_cast<std::size_t>(probe_frame_)]);
-  publisher_.publish(now, tools);
+  send(now, tools);
 
-  const TaskPrioritySolver& solver = runtime_.solver();
+  const TaskPrioritySolver& solver = pipeline.taskPriority().solver();
   tasks_.count = 0;
   for (int k = 0; k < solver.hierarchy().size(); ++k) {
-    const TaskReport& report = solver.report(k);
+    const TaskReport& report = solver.report(TaskId(k));
     tasks_.add(solver.hierarchy().task(k).name(), report.enabled, report.active, report.error_norm,
                report.within_tolerance);
   }
-  publisher_.publish(now, tasks_);
+  send(now, tasks_);
 
-  const ContactForceController& contact = runtime_.contactForce();
+  const ContactForceController& contact = pipeline.contact().controller();
   const ContactForceOutput& out = contact.output();
   FtWrenchSample ft;
-  ft.raw = toTelemetry(state.ft_raw);
+  ft.raw = toTelemetry(sensed.ft_raw);
   ft.compensated = toTelemetry(out.contact.tip);
-  publisher_.publish(now, ft);
+  send(now, ft);
 
   AdmittanceSample admittance;
   const AdaptiveAdmittance& adaptive = contact.admittance();
-  admittance.active = state.touching;
-  admittance.desired_position = positionOf(runtime_.touchTarget());
-  admittance.desired_orientation = quaternionOf(runtime_.touchTarget());
+  admittance.active = state.contact.touching;
+  admittance.desired_position = positionOf(pipeline.contact().desiredFrame());
+  admittance.desired_orientation = quaternionOf(pipeline.contact().desiredFrame());
   admittance.deformed_position = positionOf(out.admittance.compliant_pose);
   admittance.deformed_orientation = quaternionOf(out.admittance.compliant_pose);
   admittance.probe_position = tools.probe_position;
@@ -78,29 +90,32 @@ void MissionTelemetry::publishTick(double now) noexcept {
   admittance.desired_wrench = toTelemetry(adaptive.desiredWrench());
   admittance.measured_wrench = toTelemetry(out.admittance.wrench);
   admittance.force_tolerance = adaptive.params().force_tolerance;
-  publisher_.publish(now, admittance);
+  send(now, admittance);
 
   VehicleControlSample control;
-  control.velocity_mode = runtime_.vehicleController().velocityControl();
+  control.velocity_mode = pipeline.vehicleActuation().controller().velocityControl();
   control.desired_velocity = toTelemetry(Eigen::Matrix<double, 6, 1>(state.zeta.head<6>()));
   control.body_wrench = toTelemetry(state.body_wrench);
-  control.feedforward_wrench = toTelemetry(state.feedforward_wrench);
-  control.setThrusterSetpoints(state.thruster_setpoints);
-  publisher_.publish(now, control);
+  control.feedforward_wrench = toTelemetry(Eigen::Matrix<double, 6, 1>(state.contact.feedforward));
+  control.setThrusterSetpoints(state.commands.thruster_setpoints);
+  send(now, control);
 
   ContactDetectorSample detector;
-  detector.surge_velocity = state.vehicle_velocity[0];
+  detector.surge_velocity = sensed.vehicle_velocity[0];
   detector.filtered_derivative = state.surge_acceleration;
   detector.threshold = contact_threshold_;
   detector.detected = state.surge_acceleration < contact_threshold_;
-  publisher_.publish(now, detector);
+  send(now, detector);
 
   MissionPhaseSample phase;
-  phase.phase.assign(runtime_.phase());
-  phase.probe_point_index = runtime_.probePoint();
+  phase.phase.assign(progress_.phase());
+  phase.probe_point_index = progress_.probePoint();
   phase.probe_points_total = static_cast<int>(runtime_.structureFix().probes.size());
-  publisher_.publish(now, phase);
-  publisher_.publishStats(now);
+  send(now, phase);
+  if (const PublishStatus stats = publisher_.publishStats(now);
+      stats != PublishStatus::kQueued && stats != PublishStatus::kNotDue) {
+    ++refused_;
+  }
 }
 
 void MissionTelemetry::publishLocalization(double now) noexcept {
@@ -110,7 +125,7 @@ void MissionTelemetry::publishLocalization(double now) noexcept {
     for (const mission::DetectedMarker& marker : localizer_.latestMarkers()) {
       markers.add(marker.id, marker.position);
     }
-    publisher_.publish(now, markers);
+    send(now, markers);
   }
   if (localizer_.fitsAttempted() != fits_seen_) {
     fits_seen_ = localizer_.fitsAttempted();
@@ -122,7 +137,7 @@ void MissionTelemetry::publishLocalization(double now) noexcept {
     sample.depth = fit.top_depth;
     sample.residual_rms = fit.residual_rms;
     sample.num_markers = static_cast<int>(fit.inlier_ids.size());
-    publisher_.publish(now, sample);
+    send(now, sample);
   }
 }
 

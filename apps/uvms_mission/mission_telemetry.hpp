@@ -9,6 +9,7 @@
 
 #include "apps/telemetry/telemetry_publisher.hpp"
 #include "mission/runtime/camera_structure_localizer.hpp"
+#include "mission/runtime/mission_progress.hpp"
 #include "mission/runtime/vehicle_runtime.hpp"
 
 namespace uvms::apps {
@@ -20,22 +21,31 @@ class MissionTelemetry {
   /// `contact_threshold` [m/s^2] is the docking detector's threshold shown
   /// beside its signal (the Docking tree's contact_threshold).
   MissionTelemetry(TelemetryPublisher& publisher, const mission::VehicleRuntime& runtime,
+                   const mission::MissionProgress& progress,
                    const mission::CameraStructureLocalizer& localizer, double contact_threshold);
 
   /// After each control tick at `now` [s]. Allocation-free.
   void publishTick(double now) noexcept;
   /// After each tree tick: new detections and fits of the localizer.
   void publishLocalization(double now) noexcept;
+  /// Samples the publisher refused (queue full, bad time, stopped); those
+  /// skipped because their rate was not due do not count.
+  std::uint64_t refused() const noexcept { return refused_; }
 
  private:
+  template <typename Sample>
+  void send(double now, const Sample& sample) noexcept;
+
   TelemetryPublisher& publisher_;
   const mission::VehicleRuntime& runtime_;
+  const mission::MissionProgress& progress_;
   const mission::CameraStructureLocalizer& localizer_;
   double contact_threshold_;
   int magnet_frame_;
   int probe_frame_;
   std::uint64_t frames_seen_ = 0;
   std::uint64_t fits_seen_ = 0;
+  std::uint64_t refused_ = 0;
   JointStateSample joints_;
   TaskStatusSample tasks_;
 };

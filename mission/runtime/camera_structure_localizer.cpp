@@ -18,8 +18,7 @@ CameraStructureLocalizer::CameraStructureLocalizer(const LocalizerConfig& config
                                                    FrameSource frames)
     : config_(config),
       frames_(std::move(frames)),
-      detector_(config.camera.model, config.camera.tag_size, config.detector),
-      map_(config.marker_map, config.camera.model.body_T_camera),
+      collector_(config),
       history_(kPoseHistoryCapacity, kPoseHistoryMaxGap) {}
 
 void CameraStructureLocalizer::recordPose(double stamp,
@@ -28,32 +27,21 @@ void CameraStructureLocalizer::recordPose(double stamp,
 }
 
 void CameraStructureLocalizer::start(double now) {
-  map_.clear();
+  collector_.clear();
   start_time_ = now;
   running_ = true;
-  frames_processed_ = 0;
   fits_attempted_ = 0;
-  detections_total_ = 0;
-  accepted_total_ = 0;
   latest_markers_.clear();
   fit_ = CylinderFit{};
 }
 
 void CameraStructureLocalizer::processFrame(const drivers::CameraFrame& frame) {
-  detector_.detect(frame.image, detections_);
-  observations_.clear();
-  for (const drivers::TagDetection& detection : detections_) {
-    observations_.push_back(drivers::toObservation(detection));
-  }
-  const MarkerMapUpdate update = map_.add(frame.stamp, history_, observations_);
-  ++frames_processed_;
-  detections_total_ += static_cast<int>(detections_.size());
-  accepted_total_ += update.accepted;
+  const MarkerMapUpdate update = collector_.add(frame.image, frame.stamp, history_);
   latest_markers_.clear();
   Eigen::Isometry3d world_T_body;
   if (update.pose_valid && history_.poseAt(frame.stamp, world_T_body)) {
     const Eigen::Isometry3d world_T_camera = world_T_body * config_.camera.model.body_T_camera;
-    for (const drivers::TagDetection& detection : detections_) {
+    for (const drivers::TagDetection& detection : collector_.detections()) {
       latest_markers_.push_back(
           {detection.id, world_T_camera * detection.camera_T_marker.translation()});
     }
@@ -64,8 +52,9 @@ Progress CameraStructureLocalizer::fail(StructureFix& fix, const std::string& re
   running_ = false;
   fix = StructureFix{};
   std::ostringstream text;
-  text << reason << " (" << frames_processed_ << " frames, " << detections_total_ << " detections, "
-       << accepted_total_ << " accepted, " << map_.trustedCount() << " trusted markers)";
+  text << reason << " (" << collector_.images() << " frames, " << collector_.detectionsTotal()
+       << " detections, " << collector_.acceptedTotal() << " accepted, "
+       << collector_.map().trustedCount() << " trusted markers)";
   fix.failure = text.str();
   return Progress::kFailed;
 }
@@ -79,9 +68,9 @@ Progress CameraStructureLocalizer::poll(double now, StructureFix& fix) {
   }
   const double elapsed = now - start_time_;
   const CollectionConfig& collection = config_.collection;
-  if (elapsed >= collection.min_duration && map_.trustedCount() >= collection.min_trusted_markers) {
+  if (elapsed >= collection.min_duration && collector_.map().trustedCount() >= collection.min_trusted_markers) {
     ++fits_attempted_;
-    fit_ = fitCylinder(map_.estimates(), config_.cylinder);
+    fit_ = fitCylinder(collector_.map().estimates(), config_.cylinder);
     if (fit_.ok()) {
       const StructureSetpoints setpoints = generateSetpoints(fit_, config_.setpoints);
       running_ = false;

@@ -14,11 +14,10 @@
 #include <vector>
 
 #include "drivers/interfaces/camera_device.hpp"
-#include "drivers/vision/tag_detector.hpp"
 #include "libuvms/localization/cylinder_fit.hpp"
-#include "libuvms/localization/marker_map.hpp"
 #include "libuvms/localization/pose_history.hpp"
 #include "mission/runtime/localizer_config.hpp"
+#include "mission/runtime/marker_collector.hpp"
 #include "mission/runtime/structure_localizer.hpp"
 
 namespace uvms::mission {
@@ -39,16 +38,16 @@ class CameraStructureLocalizer final : public StructureLocalizer {
   /// Throws std::invalid_argument on a bad camera or detector configuration.
   CameraStructureLocalizer(const LocalizerConfig& config, FrameSource frames);
 
-  /// Records the vehicle pose at `stamp` [s] (every control tick), so that
-  /// images are placed with the pose of their exposure. Allocation-free.
-  void recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept;
+  void recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept override;
 
   void start(double now) override;
   Progress poll(double now, StructureFix& fix) override;
 
   /// Frames processed since start() and the markers of the latest one
   /// (for telemetry: a change of the count is a new frame).
-  std::uint64_t framesProcessed() const noexcept { return frames_processed_; }
+  std::uint64_t framesProcessed() const noexcept {
+    return static_cast<std::uint64_t>(collector_.images());
+  }
   const std::vector<DetectedMarker>& latestMarkers() const noexcept { return latest_markers_; }
   /// Fits attempted since start() and the latest one.
   std::uint64_t fitsAttempted() const noexcept { return fits_attempted_; }
@@ -60,20 +59,14 @@ class CameraStructureLocalizer final : public StructureLocalizer {
 
   LocalizerConfig config_;
   FrameSource frames_;
-  drivers::TagDetector detector_;
-  MarkerMap map_;
+  MarkerCollector collector_;
   PoseHistory history_;
 
   double start_time_ = 0.0;
   bool running_ = false;
   drivers::CameraFrame frame_;
-  std::vector<drivers::TagDetection> detections_;
-  std::vector<MarkerObservation> observations_;
   std::vector<DetectedMarker> latest_markers_;
-  std::uint64_t frames_processed_ = 0;
   std::uint64_t fits_attempted_ = 0;
-  int detections_total_ = 0;
-  int accepted_total_ = 0;
   CylinderFit fit_;
 };
 

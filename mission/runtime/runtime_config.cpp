@@ -11,9 +11,40 @@ const std::vector<std::string>& runtimeConfigScopes() {
   return scopes;
 }
 
+namespace {
+
+RuntimeRoles loadRoles(const ConfigNode& node) {
+  node.expectOnly({"tasks", "arms", "piston", "startup_controllers"});
+  RuntimeRoles roles;
+  const ConfigNode tasks = node["tasks"];
+  tasks.expectOnly({"vehicle_position", "vehicle_heading", "vehicle_velocity", "probe_pose",
+                    "probe_compliant_pose"});
+  roles.vehicle_position = tasks["vehicle_position"];
+  roles.vehicle_heading = tasks["vehicle_heading"];
+  roles.vehicle_velocity = tasks["vehicle_velocity"];
+  roles.probe_pose = tasks["probe_pose"];
+  roles.probe_compliant_pose = tasks["probe_compliant_pose"];
+  const ConfigNode arms = node["arms"];
+  for (const std::string& arm : arms.keys()) {
+    const ConfigNode controllers = arms[arm];
+    controllers.expectOnly({"velocity_controller", "trajectory_controller"});
+    roles.arms.push_back({arm, controllers["velocity_controller"],
+                          controllers["trajectory_controller"]});
+  }
+  const ConfigNode piston = node["piston"];
+  piston.expectOnly({"joint", "controller"});
+  roles.piston_joint = piston["joint"];
+  roles.piston_controller = piston["controller"];
+  roles.startup_controllers = node["startup_controllers"].elements();
+  return roles;
+}
+
+}  // namespace
+
 RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& overrides) {
   root.expectOnly(
-      {"files", "rates", "contact_filter_cutoff", "touch_depth", "sim", "telemetry", "mission"});
+      {"files", "rates", "roles", "contact_filter_cutoff", "touch_depth", "sim", "telemetry",
+       "mission"});
   RuntimeConfig config;
   const ConfigNode files = root["files"];
   files.expectOnly({"urdf", "model", "task_priority", "controllers", "trajectories", "force",
@@ -41,6 +72,7 @@ RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& o
   }
   config.contact_filter_cutoff = root.getInRange("contact_filter_cutoff", 0.05, 50.0);
   config.touch_depth = root.getInRange("touch_depth", 0.0, 0.3);
+  config.roles = loadRoles(root["roles"]);
   return config;
 }
 

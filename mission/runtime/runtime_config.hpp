@@ -13,8 +13,32 @@
 
 namespace uvms::mission {
 
+/// Which task of the hierarchy, controller and joint plays which part in the
+/// runtime, by name (the `roles` section of the vehicle YAML). The runtime
+/// resolves each name once, at construction: a name the hierarchy, the
+/// controllers or the model lack is a ConfigError at the node that gave it.
+struct RuntimeRoles {
+  ConfigNode vehicle_position{YAML::Node(), ""};  ///< held at start (position task)
+  ConfigNode vehicle_heading{YAML::Node(), ""};   ///< held at start (heading task)
+  ConfigNode vehicle_velocity{YAML::Node(), ""};  ///< takes the body-twist feed-forward
+  ConfigNode probe_pose{YAML::Node(), ""};        ///< holds the probe between touches
+  ConfigNode probe_compliant_pose{YAML::Node(), ""};  ///< driven by the admittance
+  /// Per arm (a Model arm name): its zeta-fed velocity controller and its
+  /// trajectory controller.
+  struct ArmControllers {
+    std::string arm;
+    ConfigNode velocity{YAML::Node(), ""};
+    ConfigNode trajectory{YAML::Node(), ""};
+  };
+  std::vector<ArmControllers> arms;
+  ConfigNode piston_joint{YAML::Node(), ""};       ///< the magnet piston (auxiliary joint)
+  ConfigNode piston_controller{YAML::Node(), ""};  ///< its position controller
+  /// Controllers started with the runtime (velocity controllers and the piston's).
+  std::vector<ConfigNode> startup_controllers;
+};
+
 /// The model's files (paths resolved against the YAML file's folder), the
-/// parts' parsed documents, and the rates.
+/// parts' parsed documents, the roles and the rates.
 struct RuntimeConfig {
   std::string urdf;
   std::string model;
@@ -36,6 +60,7 @@ struct RuntimeConfig {
   /// Probe-tip setpoint depth behind the surface during a touch [m]: the
   /// admittance needs a target inside the surface so that contact happens.
   double touch_depth = 0.05;
+  RuntimeRoles roles;
 };
 
 /// The `--set` scopes of the files the runtime reads (the keys of `files`
@@ -43,7 +68,7 @@ struct RuntimeConfig {
 /// value of the file that `files.force` names.
 const std::vector<std::string>& runtimeConfigScopes();
 
-/// Reads the vehicle YAML's `files`, `rates`, `contact_filter_cutoff` and
+/// Reads the vehicle YAML's `files`, `rates`, `roles`, `contact_filter_cutoff` and
 /// `touch_depth` and loads the files with `overrides` applied (each file's
 /// scope is its key under `files`); throws ConfigError.
 RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& overrides = {});

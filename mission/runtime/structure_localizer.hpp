@@ -13,6 +13,9 @@ namespace uvms::mission {
 class StructureLocalizer {
  public:
   virtual ~StructureLocalizer() = default;
+  /// Records the vehicle pose at `stamp` [s], every control tick, so that
+  /// images are placed with the pose of their exposure. Allocation-free.
+  virtual void recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept = 0;
   /// Forgets previous observations and starts collecting new ones.
   virtual void start(double now) = 0;
   /// Advances the localization at mission time `now`; when it returns

@@ -1,9 +1,12 @@
 #pragma once
 
-// The devices the vehicle runtime drives: the same set whether they are the
-// simulator's or the hardware drivers'.
+// The devices the control stack drives: the same set whether they are the
+// simulator's or the hardware drivers'. Arms are a list of joint devices
+// whose joints are named (JointDevice::jointNames): the device bridge wires
+// them to the Model by those names, so neither their order nor their split
+// into devices is assumed anywhere.
 
-#include <array>
+#include <vector>
 
 #include "drivers/interfaces/force_torque_device.hpp"
 #include "drivers/interfaces/joint_device.hpp"
@@ -12,19 +15,18 @@
 
 namespace uvms::mission {
 
-/// References to every device of the Girona1000 (owned elsewhere).
+/// References to every device of the vehicle (owned elsewhere, outliving
+/// the runtime).
 struct VehicleDevices {
-  drivers::JointDevice& eca;     ///< eca_joint1..4
-  drivers::JointDevice& bravo;   ///< bravo_joint1..6
-  drivers::JointDevice& piston;  ///< eca_piston
-  drivers::ThrusterDevice& thrusters;
-  drivers::ForceTorqueDevice& ft;
-  drivers::NavigationDevice& navigation;
+  /// Together they drive every joint of the Model exactly once.
+  std::vector<drivers::JointDevice*> joints;
+  drivers::ThrusterDevice* thrusters = nullptr;
+  drivers::ForceTorqueDevice* ft = nullptr;
+  drivers::NavigationDevice* navigation = nullptr;
 
-  /// All of them, for start/update/stop/health loops.
-  std::array<drivers::Device*, 6> all() const {
-    return {&eca, &bravo, &piston, &thrusters, &ft, &navigation};
-  }
+  /// Every device, for start/update/stop/health loops (built at
+  /// construction time, never in the tick).
+  std::vector<drivers::Device*> all() const;
 };
 
 }  // namespace uvms::mission

@@ -1,272 +1,82 @@
 #include "mission/runtime/vehicle_runtime.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
-#include "libuvms/control/joint_position_controller.hpp"
-#include "libuvms/force/force_config.hpp"
-#include "libuvms/kinematics/forward_kinematics.hpp"
+#include "libuvms/tp/vehicle_velocity_task.hpp"
 
 namespace uvms::mission {
 namespace {
 
-constexpr const char* kCompliantTask = "bravo_ee_compliant_pose";
-constexpr const char* kProbeTask = "bravo_ee_pose";
+CommandOutcome fromTaskResult(CommandResult result, const uvms::TaskHierarchy& hierarchy,
+                              uvms::TaskId task) {
+  if (result == CommandResult::kOk) {
+    return CommandOutcome::accepted();
+  }
+  return CommandOutcome::refused("task '" + hierarchy.task(task.priority()).name() +
+                                 "': " + toString(result));
+}
 
-bool allFinite(const drivers::NavigationSample& nav) {
-  return nav.position.allFinite() && nav.orientation.coeffs().allFinite() &&
-         nav.linear_velocity.allFinite() && nav.angular_velocity.allFinite();
+CommandOutcome fromReason(std::string reason) {
+  return reason.empty() ? CommandOutcome::accepted() : CommandOutcome::refused(std::move(reason));
 }
 
 }  // namespace
 
-const char* toString(TickStatus status) noexcept {
-  switch (status) {
-    case TickStatus::kOk:
-      return "ok";
-    case TickStatus::kDeviceFault:
-      return "device_fault";
-    case TickStatus::kNonFiniteState:
-      return "non_finite_state";
-    case TickStatus::kSolverFault:
-      return "solver_fault";
-  }
-  return "unknown";
-}
-
 VehicleRuntime::VehicleRuntime(const RuntimeConfig& config, const VehicleDevices& devices,
                                StructureLocalizer& localizer)
-    : config_(config),
-      devices_(devices),
-      localizer_(localizer),
-      dt_(1.0 / config.control_rate),
-      model_(buildModel(config.urdf, config.model)),
-      data_(model_),
-      hierarchy_(parseTaskHierarchy(model_, config.task_priority)),
-      solver_(model_, hierarchy_),
-      controllers_(model_, hardware_),
-      contact_(model_, ForceConfig::fromConfig(config.force)),
-      vehicle_controller_(loadVehicleControllerConfig(config.vehicle_controller)),
-      layout_(loadThrusterLayout(config.thrusters)),
-      allocator_(layout_),
-      allocation_(allocator_.thrusterCount()) {
-  hardware_joint_of_q_.resize(static_cast<std::size_t>(model_.nq));
-  for (int i = 0; i < model_.nq; ++i) {
-    const Joint& joint = model_.joints[model_.q_joints[i]];
-    hardware_joint_of_q_[static_cast<std::size_t>(i)] = hardware_.registerJoint(
-        joint.name, {CommandInterface::kVelocity, CommandInterface::kPosition});
-  }
-  piston_q_ = model_.joints[model_.findJoint("eca_piston")].q_index;
-  controllers_.loadControllers(config.controllers);
-  for (auto& [name, trajectory] : loadTrajectories(config.trajectories, model_)) {
-    trajectories_.emplace(name, std::move(trajectory));
-  }
-  velocity_controllers_[0] = &controllers_.get<JointGroupVelocityController>("eca_velocity");
-  velocity_controllers_[1] = &controllers_.get<JointGroupVelocityController>("bravo_velocity");
-  eca_command_ = Eigen::VectorXd::Zero(4);
-  bravo_command_ = Eigen::VectorXd::Zero(6);
-  piston_command_ = Eigen::VectorXd::Zero(1);
-  // Exponential smoothing of the finite-difference derivative: alpha from the
-  // first-order low-pass with cut-off fc sampled at dt.
-  const double tau = 1.0 / (2.0 * M_PI * config.contact_filter_cutoff);
-  filter_alpha_ = dt_ / (tau + dt_);
-  state_.q = Eigen::VectorXd::Zero(model_.nq);
-  state_.qdot = Eigen::VectorXd::Zero(model_.nq);
-  state_.effort = Eigen::VectorXd::Zero(model_.nq);
-  state_.zeta = Eigen::VectorXd::Zero(model_.nv);
-  state_.thruster_setpoints = Eigen::VectorXd::Zero(allocator_.thrusterCount());
-}
-
-void VehicleRuntime::start(double now) {
-  for (drivers::Device* device : devices_.all()) {
-    device->start(now);
-  }
-  readDevices(now);
-  const auto result = controllers_.switchControllers(
-      {"eca_velocity", "bravo_velocity", "eca_piston_position"}, {}, now);
-  if (!result) {
-    throw std::runtime_error("starting the velocity controllers: " + result.error);
-  }
-  piston_command_[0] = state_.q[piston_q_];
-  // Hold station: the vehicle position and heading tasks start at the pose
-  // the vehicle has, the arms at their current joints.
-  solver_.setSetpoint("auv_position", state_.vehicle_pose);
-  solver_.setSetpoint("auv_heading", state_.vehicle_pose);
-  solver_.completeTransitions();
-}
-
-void VehicleRuntime::readDevices(double now) noexcept {
-  for (drivers::Device* device : devices_.all()) {
-    device->update(now);
-  }
-  state_.time = now;
-  const drivers::NavigationSample& nav = devices_.navigation.sample();
-  const drivers::JointFeedback& eca = devices_.eca.feedback();
-  const drivers::JointFeedback& bravo = devices_.bravo.feedback();
-  const drivers::JointFeedback& piston = devices_.piston.feedback();
-  state_.status = TickStatus::kOk;
-  state_.faulted_device = nullptr;
-  state_.fault_reason = nullptr;
-  for (drivers::Device* device : devices_.all()) {
-    const drivers::DeviceHealth health = device->health();
-    if (health.state == drivers::DeviceState::kFault && state_.faulted_device == nullptr) {
-      state_.status = TickStatus::kDeviceFault;
-      state_.faulted_device = device->name();
-      state_.fault_reason = health.reason;
-    }
-  }
-  if (!allFinite(nav) || !eca.position.allFinite() || !bravo.position.allFinite() ||
-      !piston.position.allFinite()) {
-    state_.status = TickStatus::kNonFiniteState;
-    return;
-  }
-  state_.vehicle_pose = uvms::vehiclePose(nav.position, nav.orientation);
-  state_.vehicle_velocity << nav.linear_velocity, nav.angular_velocity;
-  state_.q.head(4) = eca.position;
-  state_.q.segment(4, 6) = bravo.position;
-  state_.q[piston_q_] = piston.position[0];
-  for (int i = 0; i < model_.nq; ++i) {
-    const Eigen::Index k = i < 4 ? i : i - 4;
-    const drivers::JointFeedback& source = i < 4 ? eca : (i < 10 ? bravo : piston);
-    const Eigen::Index index = i < 10 ? k : 0;
-    state_.qdot[i] = source.velocity[index];
-    state_.effort[i] = source.effort[index];
-    hardware_.setState(hardware_joint_of_q_[static_cast<std::size_t>(i)], source.position[index],
-                       source.velocity[index], source.effort[index]);
-  }
-  const double surge = state_.vehicle_velocity[kSurge];
-  if (has_previous_surge_) {
-    const double derivative = (surge - previous_surge_) / dt_;
-    state_.surge_acceleration += filter_alpha_ * (derivative - state_.surge_acceleration);
-  }
-  previous_surge_ = surge;
-  has_previous_surge_ = true;
-}
+    : pipeline_(config, devices), localizer_(localizer), ft_(*devices.ft) {}
 
 void VehicleRuntime::controlTick(double now) noexcept {
-  readDevices(now);
-  if (state_.status != TickStatus::kOk) {
-    holdCommands();
-    return;
-  }
-  forwardKinematics(model_, data_, state_.vehicle_pose, state_.q);
-
-  state_.ft_raw = devices_.ft.sample().wrench;
-  const ContactForceOutput& contact = contact_.update(data_, state_.ft_raw, touch_target_, dt_);
-  state_.contact_force = contact.contact.tip[2];
-  state_.desired_force = desired_force_;
-  settled_time_ =
-      touching_ && contact.admittance.force_within_tolerance ? settled_time_ + dt_ : 0.0;
-  if (touching_) {
-    // The compliant frame's own velocity as feed-forward: without it the
-    // force loop is stable only while TP gain * k_env / K_S * dt < 2
-    // (libuvms/force/adaptive_admittance.hpp), which stiff steel violates.
-    solver_.setSetpoint(kCompliantTask, contact.admittance.compliant_pose);
-    solver_.setFeedForward(kCompliantTask, contact.admittance.compliant_velocity);
-  }
-
-  if (solver_.solve(data_, state_.vehicle_velocity, now) != SolveStatus::kOk) {
-    state_.status = TickStatus::kSolverFault;
-    holdCommands();
-    return;
-  }
-  state_.zeta = solver_.zeta();
-  for (JointGroupVelocityController* controller : velocity_controllers_) {
-    controller->setCommandFromZeta(state_.zeta);
-  }
-  controllers_.update(now, dt_);
-
-  VehicleControlInput input;
-  input.velocity_setpoint = state_.zeta.head<6>();
-  input.velocity = state_.vehicle_velocity;
-  state_.feedforward_wrench = touching_ ? Eigen::Matrix<double, 6, 1>(contact.feedforward)
-                                        : Eigen::Matrix<double, 6, 1>::Zero();
-  input.feedforward_wrench = state_.feedforward_wrench;
-  vehicle_controller_.update(input, dt_);
-  allocator_.allocate(vehicle_controller_.wrench(), allocation_);
-  state_.body_wrench = allocation_.achieved;
-  thrustToSetpoints(layout_, allocation_.thrust, state_.thruster_setpoints);
-  state_.touching = touching_;
-  writeCommands();
+  pipeline_.tick(now);
+  localizer_.recordPose(now, state().sensed.vehicle_pose);
 }
 
-void VehicleRuntime::writeCommands() noexcept {
-  for (int i = 0; i < model_.nq; ++i) {
-    const int joint = hardware_joint_of_q_[static_cast<std::size_t>(i)];
-    const auto claim = hardware_.claimedInterface(joint);
-    const double velocity = claim == CommandInterface::kVelocity
-                                ? hardware_.command(joint, CommandInterface::kVelocity)
-                                : 0.0;
-    if (i < 4) {
-      eca_command_[i] = velocity;
-    } else if (i < 10) {
-      bravo_command_[i - 4] = velocity;
-    } else if (claim == CommandInterface::kPosition) {
-      piston_command_[0] = hardware_.command(joint, CommandInterface::kPosition);
-    }
+uvms::TaskId VehicleRuntime::solverTask(TaskId task) const noexcept {
+  return uvms::TaskId(task.index);
+}
+
+std::optional<TaskId> VehicleRuntime::findTask(std::string_view name) const {
+  const uvms::TaskId task = pipeline_.taskPriority().hierarchy().find(name);
+  if (!task.valid()) {
+    return std::nullopt;
   }
-  devices_.eca.commandVelocity(eca_command_);
-  devices_.bravo.commandVelocity(bravo_command_);
-  devices_.piston.commandPosition(piston_command_);
-  devices_.thrusters.commandSetpoints(state_.thruster_setpoints);
+  return TaskId{task.priority()};
 }
 
-void VehicleRuntime::holdCommands() noexcept {
-  eca_command_.setZero();
-  bravo_command_.setZero();
-  state_.thruster_setpoints.setZero();
-  state_.zeta.setZero();
-  devices_.eca.commandVelocity(eca_command_);
-  devices_.bravo.commandVelocity(bravo_command_);
-  devices_.thrusters.commandSetpoints(state_.thruster_setpoints);
+CommandOutcome VehicleRuntime::setTaskEnabled(TaskId task, bool enabled) {
+  TaskPriorityStage& tp = pipeline_.taskPriority();
+  return fromTaskResult(tp.solver().setEnabled(solverTask(task), enabled), tp.hierarchy(),
+                        solverTask(task));
 }
 
-void VehicleRuntime::stop() noexcept {
-  holdCommands();
-  for (drivers::Device* device : devices_.all()) {
-    device->stop();
+CommandOutcome VehicleRuntime::setTaskTarget(TaskId task, const Eigen::Isometry3d& target) {
+  TaskPriorityStage& tp = pipeline_.taskPriority();
+  return fromTaskResult(tp.solver().setSetpoint(solverTask(task), target), tp.hierarchy(),
+                        solverTask(task));
+}
+
+CommandOutcome VehicleRuntime::setVelocityFeedForward(TaskId task, const BodyTwist& body_twist) {
+  TaskPriorityStage& tp = pipeline_.taskPriority();
+  const Task& definition = tp.hierarchy().task(solverTask(task));
+  if (definition.type() != TaskType::kVehicleVelocity) {
+    return CommandOutcome::refused("task '" + definition.name() +
+                                   "' is not a vehicle velocity task: it takes no body twist");
   }
+  // The task's rows are its configured DOFs: the twist's components in them.
+  const TaskVector rows = static_cast<const VehicleVelocityTask&>(definition).rowsOf(body_twist);
+  return fromTaskResult(tp.solver().setFeedForward(solverTask(task), rows), tp.hierarchy(),
+                        solverTask(task));
 }
 
-bool VehicleRuntime::hasTask(std::string_view task) const {
-  return hierarchy_.find(task) >= 0;
-}
-
-void VehicleRuntime::setTaskEnabled(std::string_view task, bool enabled) {
-  solver_.setEnabled(task, enabled);
-}
-
-void VehicleRuntime::setTaskTarget(std::string_view task, const Eigen::Isometry3d& target) {
-  solver_.setSetpoint(task, target);
-}
-
-void VehicleRuntime::setVehicleVelocityFeedForward(const Eigen::Matrix<double, 6, 1>& twist) {
-  velocity_feedforward_ = twist;
-  const int priority = hierarchy_.find("auv_velocity");
-  if (priority < 0) {
-    return;
-  }
-  // The velocity task's rows are its controlled DOFs (surge, sway, heave, yaw).
-  const int rows = hierarchy_.task(priority).dimension();
-  Eigen::VectorXd feedforward(rows);
-  const int dofs[] = {kSurge, kSway, kHeave, kYaw};
-  for (int r = 0; r < rows && r < 4; ++r) {
-    feedforward[r] = twist[dofs[r]];
-  }
-  solver_.setFeedForward("auv_velocity", feedforward);
-}
-
-mission::TaskReport VehicleRuntime::taskReport(std::string_view task) const {
-  mission::TaskReport out;
-  const int priority = hierarchy_.find(task);
-  const uvms::TaskReport* report = solver_.report(task);
-  if (priority < 0 || report == nullptr) {
-    return out;
-  }
-  out.known = true;
-  out.enabled = report->enabled;
-  out.within_tolerance = report->within_tolerance;
-  const Task& definition = hierarchy_.task(priority);
-  const auto& e = report->error;
+TaskTracking VehicleRuntime::taskTracking(TaskId task) const {
+  const TaskPriorityStage& tp = pipeline_.taskPriority();
+  const uvms::TaskReport& report = tp.solver().report(solverTask(task));
+  const Task& definition = tp.hierarchy().task(solverTask(task));
+  TaskTracking out;
+  out.enabled = report.enabled;
+  out.within_tolerance = report.within_tolerance;
+  const auto& e = report.error;
   switch (definition.type()) {
     case TaskType::kPose:
       out.position_error = e.head(3).norm();
@@ -276,59 +86,48 @@ mission::TaskReport VehicleRuntime::taskReport(std::string_view task) const {
       out.orientation_error = std::abs(e[0]);
       break;
     default:
-      out.position_error = report->error_norm;
+      out.position_error = report.error_norm;
       break;
   }
   return out;
 }
 
-bool VehicleRuntime::switchControllers(const std::vector<std::string>& start,
-                                       const std::vector<std::string>& stop, std::string& why) {
-  const auto result = controllers_.switchControllers(start, stop, state_.time);
-  why = result.error;
-  return result.ok;
+std::optional<ControllerId> VehicleRuntime::findController(std::string_view name) const {
+  const int id = pipeline_.jointControl().findController(name);
+  return id < 0 ? std::nullopt : std::optional<ControllerId>(ControllerId{id});
 }
 
-const JointTrajectoryController* VehicleRuntime::trajectoryController(std::string_view arm) const {
-  return dynamic_cast<const JointTrajectoryController*>(
-      controllers_.find(std::string(arm) + "_trajectory"));
-}
-
-bool VehicleRuntime::startTrajectory(std::string_view arm, std::string_view trajectory,
-                                     std::string& why) {
-  const auto it = trajectories_.find(trajectory);
-  if (it == trajectories_.end()) {
-    why = "no trajectory '" + std::string(trajectory) + "'";
-    return false;
-  }
-  const std::string controller = std::string(arm) + "_trajectory";
-  const std::string velocity = std::string(arm) + "_velocity";
-  if (controllers_.find(controller) == nullptr) {
-    why = "no controller '" + controller + "'";
-    return false;
-  }
-  if (!controllers_.isRunning(controller)) {
-    const auto result = controllers_.switchControllers({controller}, {velocity}, state_.time);
-    if (!result) {
-      why = result.error;
-      return false;
+CommandOutcome VehicleRuntime::switchControllers(const std::vector<ControllerId>& start,
+                                                 const std::vector<ControllerId>& stop) {
+  const auto indices = [](const std::vector<ControllerId>& ids) {
+    std::vector<int> out;
+    for (const ControllerId id : ids) {
+      out.push_back(id.index);
     }
-  }
-  auto& follower = controllers_.get<JointTrajectoryController>(controller);
-  const FollowResult result = follower.follow(it->second, state_.time);
-  if (result != FollowResult::kAccepted) {
-    why = toString(result);
-    return false;
-  }
-  return true;
+    return out;
+  };
+  return fromReason(
+      pipeline_.jointControl().switchControllers(indices(start), indices(stop), state().time));
 }
 
-Progress VehicleRuntime::trajectoryProgress(std::string_view arm) const {
-  const JointTrajectoryController* follower = trajectoryController(arm);
-  if (follower == nullptr) {
-    return Progress::kFailed;
-  }
-  switch (follower->status().state) {
+std::optional<ArmId> VehicleRuntime::findArm(std::string_view name) const {
+  const int id = pipeline_.jointControl().findArm(name);
+  return id < 0 ? std::nullopt : std::optional<ArmId>(ArmId{id});
+}
+
+std::optional<TrajectoryId> VehicleRuntime::findTrajectory(ArmId arm,
+                                                           std::string_view name) const {
+  const int id = pipeline_.jointControl().findTrajectory(arm.index, name);
+  return id < 0 ? std::nullopt : std::optional<TrajectoryId>(TrajectoryId{id});
+}
+
+CommandOutcome VehicleRuntime::startTrajectory(ArmId arm, TrajectoryId trajectory) {
+  return fromReason(
+      pipeline_.jointControl().startTrajectory(arm.index, trajectory.index, state().time));
+}
+
+Progress VehicleRuntime::trajectoryProgress(ArmId arm) const {
+  switch (pipeline_.jointControl().arm(arm.index).trajectory->status().state) {
     case TrajectoryState::kExecuting:
       return Progress::kRunning;
     case TrajectoryState::kSucceeded:
@@ -338,95 +137,103 @@ Progress VehicleRuntime::trajectoryProgress(std::string_view arm) const {
   }
 }
 
-void VehicleRuntime::cancelTrajectory(std::string_view arm) {
-  if (controllers_.find(std::string(arm) + "_trajectory") != nullptr) {
-    controllers_.get<JointTrajectoryController>(std::string(arm) + "_trajectory")
-        .cancel(state_.time);
-  }
-}
-
-void VehicleRuntime::commandPiston(double position) {
-  controllers_.get<JointPositionController>("eca_piston_position").setSetpoint(position);
-}
-
-double VehicleRuntime::pistonPosition() const {
-  return state_.q[piston_q_];
-}
-
-double VehicleRuntime::pistonRetracted() const {
-  return model_.joints[model_.q_joints[piston_q_]].lower;
-}
-
-double VehicleRuntime::pistonExtended() const {
-  return model_.joints[model_.q_joints[piston_q_]].upper;
+CommandOutcome VehicleRuntime::cancelTrajectory(ArmId arm) {
+  pipeline_.jointControl().cancelTrajectory(arm.index, state().time);
+  return CommandOutcome::accepted();
 }
 
 void VehicleRuntime::setVelocityControlledDofs(const std::array<bool, 6>& dofs) {
-  vehicle_controller_.setVelocityControl(dofs);
+  pipeline_.vehicleActuation().controller().setVelocityControl(dofs);
 }
 
 void VehicleRuntime::tareForceSensor() {
-  contact_.requestTare();
-  devices_.ft.requestTare();
+  pipeline_.contact().requestTare();
+  ft_.requestTare();
 }
 
-void VehicleRuntime::beginContact(const Eigen::Isometry3d& target, double desired_force) {
-  // The admittance's desired frame sits behind the surface along the probe
-  // axis (tool z), so that free motion always ends in contact.
-  touch_target_ = target * Eigen::Translation3d(0.0, 0.0, config_.touch_depth);
-  desired_force_ = desired_force;
-  Wrench desired = Wrench::Zero();
-  desired[2] = desired_force;
-  contact_.startTouch(desired);
-  solver_.setSetpoint(kCompliantTask, target);
-  solver_.setEnabled(kProbeTask, false);
-  solver_.setEnabled(kCompliantTask, true);
-  touching_ = true;
+CommandOutcome VehicleRuntime::beginContact(const Eigen::Isometry3d& target,
+                                            double desired_force) {
+  if (!target.matrix().allFinite() || !std::isfinite(desired_force) || desired_force <= 0.0) {
+    return CommandOutcome::refused("a touch needs a finite target and a positive force");
+  }
+  TaskPriorityStage& tp = pipeline_.taskPriority();
+  const TaskRoles& roles = tp.roles();
+  pipeline_.contact().beginTouch(target, desired_force);
+  for (const CommandResult result :
+       {tp.solver().setSetpoint(roles.probe_compliant_pose, target),
+        tp.solver().setEnabled(roles.probe_pose, false),
+        tp.solver().setEnabled(roles.probe_compliant_pose, true)}) {
+    if (result != CommandResult::kOk) {
+      pipeline_.contact().endTouch();
+      return CommandOutcome::refused(std::string("starting the touch: ") + toString(result));
+    }
+  }
+  return CommandOutcome::accepted();
 }
 
 ContactReport VehicleRuntime::contactReport() const {
+  const ContactOutput& contact = state().contact;
   ContactReport report;
-  report.active = touching_;
-  report.force = state_.contact_force;
-  report.desired_force = desired_force_;
-  report.settled_time = settled_time_;
-  // Across the probe axis only: along it the force control decides where
-  // the tip stops (the target is a fitted surface, centimetres off the real
-  // one), so the pose tolerance judges where on the surface the tip is.
-  const Eigen::Vector3d error =
-      data_.oMf[model_.roleFrame("probe_tip")].translation() -
-      (touch_target_ * Eigen::Translation3d(0.0, 0.0, -config_.touch_depth)).translation();
-  const Eigen::Vector3d axis = touch_target_.linear().col(2);
-  report.position_error = (error - error.dot(axis) * axis).norm();
+  report.active = contact.touching;
+  report.force = contact.force;
+  report.desired_force = contact.desired_force;
+  report.settled_time = contact.settled_time;
+  report.position_error = pipeline_.contact().lateralError(pipeline_.data());
   return report;
 }
 
-void VehicleRuntime::endContact() {
-  touching_ = false;
-  solver_.setSetpoint(kProbeTask, data_.oMf[model_.roleFrame("probe_tip")]);
-  solver_.setEnabled(kCompliantTask, false);
-  solver_.setEnabled(kProbeTask, true);
+CommandOutcome VehicleRuntime::endContact() {
+  TaskPriorityStage& tp = pipeline_.taskPriority();
+  const TaskRoles& roles = tp.roles();
+  pipeline_.contact().endTouch();
+  const Eigen::Isometry3d tip =
+      pipeline_.data().oMf[static_cast<std::size_t>(pipeline_.model().roleFrame("probe_tip"))];
+  for (const CommandResult result : {tp.solver().setSetpoint(roles.probe_pose, tip),
+                                     tp.solver().setEnabled(roles.probe_compliant_pose, false),
+                                     tp.solver().setEnabled(roles.probe_pose, true)}) {
+    if (result != CommandResult::kOk) {
+      return CommandOutcome::refused(std::string("ending the touch: ") + toString(result));
+    }
+  }
+  return CommandOutcome::accepted();
 }
 
-void VehicleRuntime::setFeedForwardFactor(double factor) {
-  contact_.setCompensationFactor(factor);
+CommandOutcome VehicleRuntime::setFeedForwardFactor(double factor) {
+  if (!(factor >= 0.0 && factor <= 1.0)) {
+    return CommandOutcome::refused("the feed-forward factor must be in [0, 1], got " +
+                                   std::to_string(factor));
+  }
+  pipeline_.contact().setCompensationFactor(factor);
+  return CommandOutcome::accepted();
+}
+
+CommandOutcome VehicleRuntime::commandPiston(double position) {
+  if (!pipeline_.jointControl().commandPiston(position)) {
+    return CommandOutcome::refused("piston position " + std::to_string(position) +
+                                   " m is outside its range or not finite");
+  }
+  return CommandOutcome::accepted();
+}
+
+double VehicleRuntime::pistonPosition() const {
+  return state().sensed.q[pipeline_.jointControl().pistonQ()];
+}
+
+double VehicleRuntime::pistonRetracted() const {
+  return pipeline_.jointControl().pistonJoint().lower;
+}
+
+double VehicleRuntime::pistonExtended() const {
+  return pipeline_.jointControl().pistonJoint().upper;
 }
 
 void VehicleRuntime::startLocalization() {
   fix_ = StructureFix{};
-  localizer_.start(state_.time);
+  localizer_.start(state().time);
 }
 
 Progress VehicleRuntime::localizationProgress() {
-  return localizer_.poll(state_.time, fix_);
-}
-
-void VehicleRuntime::reportPhase(std::string_view phase) {
-  phase_ = phase;
-}
-
-void VehicleRuntime::reportProbePoint(int index) {
-  probe_point_ = index;
+  return localizer_.poll(state().time, fix_);
 }
 
 }  // namespace uvms::mission

@@ -1,70 +1,391 @@
-// The vehicle's control tick (VehicleRuntime::controlTick: devices, FK,
-// contact force, task priority with every arm task, controllers, vehicle
-// control, allocation) against its 10 ms budget at 100 Hz, on the
-// simulator's devices; and a whole lock-step iteration of uvms_mission's
-// loop without telemetry (control tick + one 10 ms simulator step).
+// The vehicle's control tick, three ways:
+//
+// * BM_ControlStackReplay: the control stack alone over every phase of the
+//   default mission. The mission runs once on the simulator (not timed) and
+//   every control tick's measurements are recorded; then the stack runs
+//   again on devices that play the recording back, with the real tree
+//   deciding (the localizer returns the recorded fix at the recorded tick).
+//   With the same inputs and the same tree the replay repeats the mission
+//   tick for tick (the benchmark checks it ends as the recording did), and
+//   MissionLoop times each control tick on the thread's CPU clock: median,
+//   p99 and max are the counters.
+// * BM_ControlTick: one tick of the heaviest steady configuration (station
+//   keeping plus both arm end-effector tasks) on the simulator's devices.
+// * BM_LockStepIteration: a whole lock-step iteration of uvms_mission's loop
+//   without telemetry (control tick + one 10 ms simulator step).
 
 #include <benchmark/benchmark.h>
 
+#include <memory>
+#include <vector>
+
+#include "apps/common/thread_cpu_clock.hpp"
+#include "drivers/sim/plant_parameters.hpp"
+#include "drivers/sim/scenario.hpp"
 #include "drivers/sim/simulator.hpp"
 #include "libuvms/config/config_node.hpp"
+#include "mission/bt/tree.hpp"
+#include "mission/nodes/mission_nodes.hpp"
+#include "mission/runtime/camera_structure_localizer.hpp"
+#include "mission/runtime/localizer_config.hpp"
+#include "mission/runtime/mission_loop.hpp"
+#include "mission/runtime/mission_progress.hpp"
 #include "mission/runtime/runtime_config.hpp"
 #include "mission/runtime/vehicle_runtime.hpp"
 
 namespace {
 
-using uvms::drivers::sim::Simulator;
+using uvms::mission::SensedState;
+using uvms::mission::VehicleDevices;
+using uvms::mission::VehicleRuntime;
+namespace sim = uvms::drivers::sim;
+
+constexpr const char* kVehicle = UVMS_SOURCE_DIR "/apps/config/girona1000.yaml";
+constexpr const char* kTree = UVMS_SOURCE_DIR "/mission/trees/cp_survey.yaml";
+
+uvms::mission::RuntimeConfig vehicleConfig() {
+  return uvms::mission::loadRuntimeConfig(uvms::ConfigNode::loadFile(kVehicle));
+}
+
+/// The simulated world of the default scenario.
+struct World {
+  World()
+      : config(vehicleConfig()),
+        model(uvms::buildModel(config.urdf, config.model)),
+        plant(sim::loadPlantParameters(UVMS_SOURCE_DIR "/apps/config/sim/girona1000_plant.yaml",
+                                       model)),
+        sim(model, plant,
+            sim::loadScenario(UVMS_SOURCE_DIR "/apps/config/sim/default_scenario.yaml", model,
+                              plant)) {}
+  VehicleDevices devices() {
+    VehicleDevices out;
+    out.joints = {&sim.ecaArm(), &sim.bravoArm(), &sim.piston()};
+    out.thrusters = &sim.thrusters();
+    out.ft = &sim.forceTorque();
+    out.navigation = &sim.navigation();
+    return out;
+  }
+  uvms::mission::RuntimeConfig config;
+  uvms::Model model;
+  sim::PlantParameters plant;
+  sim::Simulator sim;
+};
+
+/// The mission's tree over `runtime`, with its inputs from girona1000.yaml.
+std::unique_ptr<uvms::bt::Tree> missionTree(VehicleRuntime& runtime,
+                                            uvms::mission::MissionProgress& progress,
+                                            const uvms::Clock& clock) {
+  uvms::bt::NodeFactory factory;
+  uvms::mission::registerMissionNodes(factory);
+  const uvms::bt::Bindings bindings = uvms::mission::missionBindings(
+      {runtime, runtime, runtime, runtime, runtime, runtime, progress});
+  std::unique_ptr<uvms::bt::Tree> tree = uvms::bt::loadTree(kTree, factory, clock, bindings);
+  const uvms::ConfigNode inputs = uvms::ConfigNode::loadFile(kVehicle)["mission"];
+  for (const char* key : {"feedforward_factor", "contact_force", "contact_threshold"}) {
+    tree->blackboard().set(key, inputs.get<double>(key));
+  }
+  return tree;
+}
+
+/// What the control stack read at every tick of one mission.
+struct Recording {
+  std::vector<double> times;
+  std::vector<SensedState> ticks;
+  long fix_tick = -1;  ///< control tick at which the localization succeeded
+  uvms::mission::StructureFix fix;
+  uvms::bt::Status status = uvms::bt::Status::Failure;
+};
+
+class Recorder final : public uvms::mission::LoopObserver {
+ public:
+  Recorder(const VehicleRuntime& runtime, Recording& out) : runtime_(runtime), out_(out) {}
+  void afterControlTick(double now) override {
+    out_.times.push_back(now);
+    out_.ticks.push_back(runtime_.state().sensed);
+  }
+  void afterTreeTick(double) override {
+    if (out_.fix_tick < 0 && !runtime_.structureFix().probes.empty()) {
+      out_.fix_tick = static_cast<long>(out_.ticks.size()) - 1;
+      out_.fix = runtime_.structureFix();
+    }
+  }
+
+ private:
+  const VehicleRuntime& runtime_;
+  Recording& out_;
+};
+
+class SimDriver final : public uvms::mission::LoopDriver {
+ public:
+  explicit SimDriver(sim::Simulator& world) : sim_(world) {}
+  double now() const noexcept override { return sim_.clock().now(); }
+  void waitForTick() noexcept override {}
+  void afterTick(double period) noexcept override { sim_.step(period); }
+
+ private:
+  sim::Simulator& sim_;
+};
+
+Recording recordDefaultMission() {
+  World world;
+  const uvms::mission::LocalizerConfig localizer_config =
+      uvms::mission::loadLocalizerConfig(world.config.localization, world.config.camera);
+  uvms::mission::CameraStructureLocalizer localizer(
+      localizer_config,
+      [&world](uvms::drivers::CameraFrame& frame) { return world.sim.camera().tryGrab(frame); });
+  VehicleRuntime runtime(world.config, world.devices(), localizer);
+  uvms::mission::MissionProgress progress;
+  const auto tree = missionTree(runtime, progress, world.sim.clock());
+  Recording recording;
+  Recorder recorder(runtime, recording);
+  SimDriver driver(world.sim);
+  const uvms::apps::ThreadCpuClock cpu;
+  uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu, world.config.tree_rate, 1800.0);
+  loop.addObserver(recorder);
+  recording.status = loop.run().status;
+  return recording;
+}
+
+/// Where the replay stands: the recorded tick the devices play.
+struct Cursor {
+  const Recording* recording = nullptr;
+  std::size_t tick = 0;
+  const SensedState& sensed() const noexcept { return recording->ticks[tick]; }
+};
+
+template <typename Base>
+class Replayed : public Base {
+ public:
+  Replayed(const char* name, const Cursor& cursor) : name_(name), cursor_(cursor) {}
+  const char* name() const noexcept override { return name_; }
+  void start(double) override {}
+  void update(double) noexcept override {}
+  void stop() noexcept override {}
+  uvms::drivers::DeviceHealth health() const noexcept override {
+    return {uvms::drivers::DeviceState::kOk, 0.0, "ok"};
+  }
+
+ protected:
+  const char* name_;
+  const Cursor& cursor_;
+};
+
+/// Joints of one device, played from the recording by their q indices.
+class ReplayedJoints final : public Replayed<uvms::drivers::JointDevice> {
+ public:
+  ReplayedJoints(const uvms::drivers::JointDevice& recorded, const uvms::Model& model,
+                 const Cursor& cursor)
+      : Replayed(recorded.name(), cursor), names_(recorded.jointNames()) {
+    for (const std::string& joint : names_) {
+      q_.push_back(model.joints[static_cast<std::size_t>(model.findJoint(joint))].q_index);
+    }
+    const auto n = static_cast<Eigen::Index>(names_.size());
+    feedback_.position = Eigen::VectorXd::Zero(n);
+    feedback_.velocity = Eigen::VectorXd::Zero(n);
+    feedback_.effort = Eigen::VectorXd::Zero(n);
+  }
+  void update(double now) noexcept override {
+    const SensedState& sensed = cursor_.sensed();
+    for (std::size_t k = 0; k < q_.size(); ++k) {
+      const auto i = static_cast<Eigen::Index>(k);
+      feedback_.position[i] = sensed.q[q_[k]];
+      feedback_.velocity[i] = sensed.qdot[q_[k]];
+      feedback_.effort[i] = sensed.effort[q_[k]];
+    }
+    feedback_.stamp = now;
+  }
+  const std::vector<std::string>& jointNames() const noexcept override { return names_; }
+  const uvms::drivers::JointFeedback& feedback() const noexcept override { return feedback_; }
+  void commandVelocity(const Eigen::Ref<const Eigen::VectorXd>&) noexcept override {}
+  bool commandPosition(const Eigen::Ref<const Eigen::VectorXd>&) noexcept override {
+    return true;
+  }
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<int> q_;
+  uvms::drivers::JointFeedback feedback_;
+};
+
+class ReplayedNavigation final : public Replayed<uvms::drivers::NavigationDevice> {
+ public:
+  using Replayed::Replayed;
+  void update(double now) noexcept override {
+    const SensedState& sensed = cursor_.sensed();
+    sample_.stamp = now;
+    sample_.position = sensed.vehicle_pose.translation();
+    sample_.orientation = Eigen::Quaterniond(sensed.vehicle_pose.linear());
+    sample_.linear_velocity = sensed.vehicle_velocity.head<3>();
+    sample_.angular_velocity = sensed.vehicle_velocity.tail<3>();
+  }
+  const uvms::drivers::NavigationSample& sample() const noexcept override { return sample_; }
+
+ private:
+  uvms::drivers::NavigationSample sample_;
+};
+
+class ReplayedFt final : public Replayed<uvms::drivers::ForceTorqueDevice> {
+ public:
+  using Replayed::Replayed;
+  void update(double now) noexcept override {
+    sample_.stamp = now;
+    sample_.wrench = cursor_.sensed().ft_raw;
+  }
+  const uvms::drivers::WrenchSample& sample() const noexcept override { return sample_; }
+  // The recording already holds the tared readings.
+  void requestTare() noexcept override {}
+
+ private:
+  uvms::drivers::WrenchSample sample_;
+};
+
+class ReplayedThrusters final : public Replayed<uvms::drivers::ThrusterDevice> {
+ public:
+  ReplayedThrusters(int count, const Cursor& cursor) : Replayed("thrusters", cursor), count_(count) {}
+  int thrusterCount() const noexcept override { return count_; }
+  void commandSetpoints(const Eigen::Ref<const Eigen::VectorXd>&) noexcept override {}
+  const uvms::drivers::ThrusterFeedback& feedback() const noexcept override { return feedback_; }
+
+ private:
+  int count_;
+  uvms::drivers::ThrusterFeedback feedback_;
+};
+
+/// The recorded fix, from the recorded tick on.
+class ReplayedLocalizer final : public uvms::mission::StructureLocalizer {
+ public:
+  explicit ReplayedLocalizer(const Cursor& cursor) : cursor_(cursor) {}
+  void recordPose(double, const Eigen::Isometry3d&) noexcept override {}
+  void start(double) override {}
+  uvms::mission::Progress poll(double, uvms::mission::StructureFix& fix) override {
+    if (static_cast<long>(cursor_.tick) < cursor_.recording->fix_tick) {
+      return uvms::mission::Progress::kRunning;
+    }
+    fix = cursor_.recording->fix;
+    return uvms::mission::Progress::kSucceeded;
+  }
+
+ private:
+  const Cursor& cursor_;
+};
+
+/// Time and inputs advance through the recording.
+class ReplayDriver final : public uvms::mission::LoopDriver {
+ public:
+  explicit ReplayDriver(Cursor& cursor) : cursor_(cursor) {}
+  double now() const noexcept override {
+    const std::vector<double>& times = cursor_.recording->times;
+    return times[std::min(cursor_.tick, times.size() - 1)];
+  }
+  void waitForTick() noexcept override {}
+  void afterTick(double) noexcept override { ++cursor_.tick; }
+
+ private:
+  Cursor& cursor_;
+};
+
+/// The clock the tree reads during the replay: the recorded mission time.
+class ReplayClock final : public uvms::Clock {
+ public:
+  explicit ReplayClock(const ReplayDriver& driver) : driver_(driver) {}
+  double now() const noexcept override { return driver_.now(); }
+
+ private:
+  const ReplayDriver& driver_;
+};
+
+void BM_ControlStackReplay(benchmark::State& state) {
+  static const Recording recording = recordDefaultMission();
+  if (recording.status != uvms::bt::Status::Success || recording.fix_tick < 0) {
+    state.SkipWithError("the recorded default mission did not succeed");
+    return;
+  }
+  uvms::mission::TickTimeSummary tick_cpu;
+  for (auto _ : state) {
+    state.PauseTiming();
+    World world;  // only for the devices' names and counts
+    Cursor cursor{&recording, 0};
+    ReplayedJoints eca(world.sim.ecaArm(), world.model, cursor);
+    ReplayedJoints bravo(world.sim.bravoArm(), world.model, cursor);
+    ReplayedJoints piston(world.sim.piston(), world.model, cursor);
+    ReplayedNavigation navigation("navigation", cursor);
+    ReplayedFt ft("ft", cursor);
+    ReplayedThrusters thrusters(world.sim.thrusters().thrusterCount(), cursor);
+    ReplayedLocalizer localizer(cursor);
+    VehicleDevices devices;
+    devices.joints = {&eca, &bravo, &piston};
+    devices.thrusters = &thrusters;
+    devices.ft = &ft;
+    devices.navigation = &navigation;
+    VehicleRuntime runtime(world.config, devices, localizer);
+    uvms::mission::MissionProgress progress;
+    ReplayDriver driver(cursor);
+    const ReplayClock clock(driver);
+    const auto tree = missionTree(runtime, progress, clock);
+    const uvms::apps::ThreadCpuClock cpu;
+    uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu, world.config.tree_rate, 1800.0);
+    state.ResumeTiming();
+    const uvms::mission::LoopResult result = loop.run();
+    state.PauseTiming();
+    if (result.status != recording.status ||
+        static_cast<std::size_t>(result.control_ticks) != recording.ticks.size()) {
+      state.SkipWithError("the replay diverged from the recorded mission");
+      return;
+    }
+    tick_cpu = result.tick_cpu;
+    state.ResumeTiming();
+  }
+  state.counters["ticks"] = static_cast<double>(tick_cpu.ticks);
+  state.counters["median_us"] = tick_cpu.median * 1e6;
+  state.counters["p99_us"] = tick_cpu.p99 * 1e6;
+  state.counters["max_us"] = tick_cpu.max * 1e6;
+}
+BENCHMARK(BM_ControlStackReplay)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // Localization plays no part in the tick.
 class NoLocalizer final : public uvms::mission::StructureLocalizer {
  public:
+  void recordPose(double, const Eigen::Isometry3d&) noexcept override {}
   void start(double) override {}
   uvms::mission::Progress poll(double, uvms::mission::StructureFix&) override {
     return uvms::mission::Progress::kRunning;
   }
 };
 
+/// The heaviest steady tick of the mission: station keeping plus both arm
+/// end-effector tasks.
 struct Stack {
-  Stack()
-      : config(uvms::mission::loadRuntimeConfig(
-            uvms::ConfigNode::loadFile(UVMS_SOURCE_DIR "/apps/config/girona1000.yaml"))),
-        model(uvms::buildModel(config.urdf, config.model)),
-        plant(uvms::drivers::sim::loadPlantParameters(
-            UVMS_SOURCE_DIR "/apps/config/sim/girona1000_plant.yaml", model)),
-        sim(model, plant,
-            uvms::drivers::sim::loadScenario(
-                UVMS_SOURCE_DIR "/apps/config/sim/default_scenario.yaml", model, plant)),
-        runtime(config,
-                {sim.ecaArm(), sim.bravoArm(), sim.piston(), sim.thrusters(), sim.forceTorque(),
-                 sim.navigation()},
-                localizer) {
+  Stack() : runtime(world.config, world.devices(), localizer) {
     runtime.start(0.0);
-    // The heaviest tick of the mission: station keeping plus both arm
-    // end-effector tasks active.
-    const Eigen::Isometry3d tip = runtime.data().oMf[model.roleFrame("probe_tip")];
-    runtime.setTaskEnabled("eca_ee_pose", true);
-    runtime.setTaskTarget("eca_ee_pose", runtime.data().oMf[model.roleFrame("magnet")] *
-                                             Eigen::Translation3d(0.0, 0.0, 0.2));
-    runtime.setTaskEnabled("bravo_ee_pose", true);
-    runtime.setTaskTarget("bravo_ee_pose", tip * Eigen::Translation3d(0.05, 0.0, 0.1));
+    const uvms::Data& data = runtime.pipeline().data();
+    const auto frame = [&](const char* role) {
+      return data.oMf[static_cast<std::size_t>(world.model.roleFrame(role))];
+    };
+    const Eigen::Isometry3d eca_target = frame("magnet") * Eigen::Translation3d(0.0, 0.0, 0.2);
+    const Eigen::Isometry3d bravo_target =
+        frame("probe_tip") * Eigen::Translation3d(0.05, 0.0, 0.1);
+    for (const auto& [name, target] : {std::pair{"eca_ee_pose", eca_target},
+                                       std::pair{"bravo_ee_pose", bravo_target}}) {
+      const uvms::mission::TaskId task = *runtime.findTask(name);
+      if (!runtime.setTaskEnabled(task, true) || !runtime.setTaskTarget(task, target)) {
+        throw std::runtime_error(std::string("cannot enable ") + name);
+      }
+    }
   }
-  uvms::mission::RuntimeConfig config;
-  uvms::Model model;
-  uvms::drivers::sim::PlantParameters plant;
-  Simulator sim;
+  World world;
   NoLocalizer localizer;
-  uvms::mission::VehicleRuntime runtime;
+  VehicleRuntime runtime;
 };
 
 void BM_ControlTick(benchmark::State& state) {
   Stack stack;
   for (auto _ : state) {
-    stack.runtime.controlTick(stack.sim.clock().now());
-    benchmark::DoNotOptimize(stack.runtime.state().thruster_setpoints.data());
+    stack.runtime.controlTick(stack.world.sim.clock().now());
+    benchmark::DoNotOptimize(stack.runtime.state().commands.thruster_setpoints.data());
     // The world moves between ticks (else the devices' watchdogs fire and
     // the tick takes its short hold path); that is not the tick's time.
     state.PauseTiming();
-    stack.sim.step(0.01);
+    stack.world.sim.step(0.01);
     state.ResumeTiming();
     if (stack.runtime.state().status != uvms::mission::TickStatus::kOk) {
       state.SkipWithError("the tick held the vehicle");
@@ -77,8 +398,8 @@ BENCHMARK(BM_ControlTick);
 void BM_LockStepIteration(benchmark::State& state) {
   Stack stack;
   for (auto _ : state) {
-    stack.runtime.controlTick(stack.sim.clock().now());
-    stack.sim.step(0.01);
+    stack.runtime.controlTick(stack.world.sim.clock().now());
+    stack.world.sim.step(0.01);
   }
   if (stack.runtime.state().status != uvms::mission::TickStatus::kOk) {
     state.SkipWithError("the tick held the vehicle");

@@ -1,1 +1,6 @@
+uvms_gtest(device_bridge_test SOURCES device_bridge_test.cpp DEPS uvms::mission)
+uvms_gtest(control_pipeline_test SOURCES control_pipeline_test.cpp DEPS uvms::mission)
+uvms_gtest(runtime_config_test SOURCES runtime_config_test.cpp DEPS uvms::mission)
+uvms_gtest(tick_time_statistics_test SOURCES tick_time_statistics_test.cpp DEPS uvms::mission)
 uvms_gtest(vehicle_runtime_test SOURCES vehicle_runtime_test.cpp DEPS uvms::mission)
+uvms_gtest(mission_loop_test SOURCES mission_loop_test.cpp DEPS uvms::mission)

@@ -1,0 +1,98 @@
+#pragma once
+
+// The vehicle's control tick, wired in one place in the order of DESIGN.md
+// section 4:
+//
+//   device bridge (read) -> kinematics -> contact force -> task priority ->
+//   joint controllers -> vehicle control + allocation -> device bridge (write)
+//
+// Each stage is a const configuration plus a workspace with an update of
+// its inputs into its outputs (mission/runtime/*_stage.hpp); the pipeline
+// owns them and the data that flows between them, so the tick itself is a
+// list of calls. tick() is noexcept and allocation-free once start() ran
+// (tests/mission/runtime proves it); a device fault, a non-finite
+// measurement or a failed solve holds the vehicle (zero joint velocities and
+// thrust) for that tick and says why in the TickState.
+
+#include "libuvms/force/low_pass_filter.hpp"
+#include "libuvms/model/data.hpp"
+#include "libuvms/model/model.hpp"
+#include "mission/runtime/contact_stage.hpp"
+#include "mission/runtime/device_bridge.hpp"
+#include "mission/runtime/joint_control_stage.hpp"
+#include "mission/runtime/runtime_config.hpp"
+#include "mission/runtime/task_priority_stage.hpp"
+#include "mission/runtime/vehicle_actuation_stage.hpp"
+#include "mission/runtime/vehicle_devices.hpp"
+
+namespace uvms::mission {
+
+/// What one control tick measured and commanded (telemetry, logs, monitor).
+struct TickState {
+  double time = 0.0;  ///< [s]
+  TickStatus status = TickStatus::kOk;
+  /// With kDeviceFault: the faulted device and its reason (static strings).
+  const char* faulted_device = nullptr;
+  const char* fault_reason = nullptr;
+  SensedState sensed;
+  ContactOutput contact;
+  Eigen::VectorXd zeta;  ///< the TP output (nv); zero while held
+  ActuatorCommands commands;
+  Vector6d body_wrench = Vector6d::Zero();  ///< achieved by the thrusters [N, N m]
+  /// Filtered d(surge)/dt [m/s^2]: the docking contact detector of Fig. 16.
+  double surge_acceleration = 0.0;
+
+  TickState(const Model& model, int thrusters);
+};
+
+/// The control stack of the vehicle.
+class ControlPipeline {
+ public:
+  /// Builds the model and every stage from `config` (ConfigError / ModelError
+  /// naming the file and key) and wires the devices by joint name
+  /// (std::invalid_argument naming the device). `devices` must outlive it.
+  ControlPipeline(const RuntimeConfig& config, const VehicleDevices& devices);
+
+  /// Starts the devices and the startup controllers, reads the first state
+  /// and holds the vehicle where it is (position and heading tasks at the
+  /// measured pose). Throws when a device or a controller cannot start.
+  void start(double now);
+  /// One control tick at `now` [s].
+  void tick(double now) noexcept;
+  /// Zero velocities and thrust, then the devices stop.
+  void stop() noexcept;
+
+  const TickState& state() const noexcept { return state_; }
+  const Model& model() const noexcept { return model_; }
+  /// Kinematics at the last measured configuration.
+  const Data& data() const noexcept { return data_; }
+  double controlPeriod() const noexcept { return dt_; }
+
+  ContactStage& contact() noexcept { return contact_; }
+  const ContactStage& contact() const noexcept { return contact_; }
+  TaskPriorityStage& taskPriority() noexcept { return task_priority_; }
+  const TaskPriorityStage& taskPriority() const noexcept { return task_priority_; }
+  JointControlStage& jointControl() noexcept { return joint_control_; }
+  const JointControlStage& jointControl() const noexcept { return joint_control_; }
+  VehicleActuationStage& vehicleActuation() noexcept { return vehicle_; }
+  const VehicleActuationStage& vehicleActuation() const noexcept { return vehicle_; }
+
+ private:
+  void read(double now) noexcept;
+  void hold(TickStatus why) noexcept;
+
+  double dt_;
+  Model model_;
+  Data data_;
+  DeviceBridge bridge_;
+  ContactStage contact_;
+  TaskPriorityStage task_priority_;
+  JointControlStage joint_control_;
+  VehicleActuationStage vehicle_;
+  LowPassFilter<1> surge_acceleration_;
+  double previous_surge_ = 0.0;
+  bool has_previous_surge_ = false;
+  TickState state_;
+};
+
+}  // namespace uvms::mission

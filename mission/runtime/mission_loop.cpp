@@ -1,0 +1,65 @@
+#include "mission/runtime/mission_loop.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace uvms::mission {
+
+MissionLoop::MissionLoop(VehicleRuntime& runtime, bt::Tree& tree, LoopDriver& driver,
+                         const Clock& cpu_clock, double tree_rate, double max_time)
+    : runtime_(runtime),
+      tree_(tree),
+      driver_(driver),
+      cpu_clock_(cpu_clock),
+      ticks_per_tree_(0),
+      max_time_(max_time),
+      tick_times_(static_cast<std::size_t>(std::ceil(max_time / runtime.controlPeriod())) + 1) {
+  const double ratio = 1.0 / (tree_rate * runtime.controlPeriod());
+  if (!(max_time > 0.0) || !(tree_rate > 0.0) || !std::isfinite(ratio) || ratio < 1.0 ||
+      std::abs(ratio - std::round(ratio)) > 1e-9) {
+    throw std::invalid_argument(
+        "MissionLoop: max_time must be positive and the tree rate a positive divisor of the "
+        "control rate");
+  }
+  ticks_per_tree_ = std::lround(ratio);
+}
+
+void MissionLoop::addObserver(LoopObserver& observer) {
+  observers_.push_back(&observer);
+}
+
+LoopResult MissionLoop::run() {
+  LoopResult result;
+  runtime_.start(driver_.now());
+  const double period = runtime_.controlPeriod();
+  bt::Status status = bt::Status::Running;
+  for (long tick = 0; status == bt::Status::Running; ++tick) {
+    driver_.waitForTick();
+    const double now = driver_.now();
+    const double cpu_before = cpu_clock_.now();
+    runtime_.controlTick(now);
+    tick_times_.record(cpu_clock_.now() - cpu_before);
+    for (LoopObserver* observer : observers_) {
+      observer->afterControlTick(now);
+    }
+    if (tick % ticks_per_tree_ == 0) {
+      status = tree_.tick();
+      for (LoopObserver* observer : observers_) {
+        observer->afterTreeTick(now);
+      }
+    }
+    if (status == bt::Status::Running && now >= max_time_) {
+      tree_.halt();
+      result.timed_out = true;
+      status = bt::Status::Failure;
+    }
+    ++result.control_ticks;
+    driver_.afterTick(period);
+  }
+  runtime_.stop();
+  result.status = status;
+  result.tick_cpu = tick_times_.summarize();
+  return result;
+}
+
+}  // namespace uvms::mission

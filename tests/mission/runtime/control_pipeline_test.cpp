@@ -1,0 +1,150 @@
+// The control pipeline over scripted devices: it holds station where it
+// starts, drives a displaced vehicle back, holds the vehicle on a bad sensor
+// or a faulted device, and its tick allocates nothing on any path the
+// mission takes (free flight, task switches, a trajectory, a touch in
+// contact, docked with velocity control off, a fault).
+
+#include "mission/runtime/control_pipeline.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/mission/runtime/scripted_devices.hpp"
+#include "tests/support/allocation_counter.hpp"
+
+namespace uvms::mission {
+namespace {
+
+RuntimeConfig girona() {
+  return loadRuntimeConfig(ConfigNode::loadFile(UVMS_SOURCE_DIR "/apps/config/girona1000.yaml"));
+}
+
+struct Pipeline : ::testing::Test {
+  testing::ScriptedVehicle vehicle;
+  ControlPipeline pipeline{girona(), vehicle.devices()};
+  double now = 0.0;
+
+  void SetUp() override {
+    vehicle.navigation.sample_.position << 10.0, 5.0, 8.0;
+    pipeline.start(now);
+  }
+  void tick(int ticks = 1) {
+    for (int i = 0; i < ticks; ++i) {
+      now += pipeline.controlPeriod();
+      pipeline.tick(now);
+    }
+  }
+  TaskPrioritySolver& solver() { return pipeline.taskPriority().solver(); }
+  const TaskRoles& roles() { return pipeline.taskPriority().roles(); }
+};
+
+TEST_F(Pipeline, HoldsStationWhereItStarted) {
+  tick();
+  EXPECT_EQ(pipeline.state().status, TickStatus::kOk);
+  EXPECT_LT(pipeline.state().zeta.head<6>().norm(), 1e-9);
+  EXPECT_LT(solver().report(roles().vehicle_position).error_norm, 1e-9);
+}
+
+TEST_F(Pipeline, ADisplacedVehicleIsDrivenBack) {
+  vehicle.navigation.sample_.position.x() += 1.0;  // 1 m north of the held position
+  tick();
+  // Surge (body x = north at zero yaw) commanded backwards, and thrust with it.
+  EXPECT_LT(pipeline.state().zeta[kSurge], -0.01);
+  EXPECT_GT(vehicle.thrusters.setpoints.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_NEAR(solver().report(roles().vehicle_position).error_norm, 1.0, 1e-9);
+}
+
+TEST_F(Pipeline, NonFiniteNavigationHoldsTheVehicle) {
+  vehicle.navigation.sample_.position.x() += 1.0;
+  tick();
+  vehicle.navigation.sample_.linear_velocity.x() = std::nan("");
+  tick();
+  EXPECT_EQ(pipeline.state().status, TickStatus::kNonFiniteState);
+  EXPECT_EQ(vehicle.thrusters.setpoints.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(vehicle.bravo.velocity.cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(pipeline.state().zeta.norm(), 0.0);
+}
+
+TEST_F(Pipeline, AFaultedDeviceHoldsTheVehicleAndIsNamed) {
+  vehicle.navigation.sample_.position.x() += 1.0;
+  tick();
+  vehicle.bravo.health_.state = drivers::DeviceState::kFault;
+  vehicle.bravo.health_.reason = "no feedback within the watchdog timeout";
+  tick();
+  EXPECT_EQ(pipeline.state().status, TickStatus::kDeviceFault);
+  EXPECT_EQ(vehicle.thrusters.setpoints.cwiseAbs().maxCoeff(), 0.0);
+  ASSERT_NE(pipeline.state().faulted_device, nullptr);
+  EXPECT_STREQ(pipeline.state().faulted_device, "bravo");
+  EXPECT_STREQ(pipeline.state().fault_reason, "no feedback within the watchdog timeout");
+}
+
+TEST_F(Pipeline, ATouchFeedsTheAdmittanceIntoTheCompliantTask) {
+  tick();
+  const Eigen::Isometry3d tip =
+      pipeline.data().oMf[static_cast<std::size_t>(pipeline.model().roleFrame("probe_tip"))];
+  pipeline.contact().beginTouch(tip, 20.0);
+  ASSERT_EQ(solver().setEnabled(roles().probe_compliant_pose, true), CommandResult::kOk);
+  solver().completeTransitions();
+  vehicle.ft.sample_.wrench[2] = -5.0;  // the tool pushed back along the probe axis
+  tick(5);
+  EXPECT_TRUE(pipeline.state().contact.touching);
+  EXPECT_DOUBLE_EQ(pipeline.state().contact.desired_force, 20.0);
+  EXPECT_TRUE(solver().report(roles().probe_compliant_pose).enabled);
+}
+
+TEST_F(Pipeline, TheTickAllocatesNothingOnAnyMissionPath) {
+  tick(10);
+  const Eigen::Isometry3d tip =
+      pipeline.data().oMf[static_cast<std::size_t>(pipeline.model().roleFrame("probe_tip"))];
+  JointControlStage& joints = pipeline.jointControl();
+  const int eca = joints.findArm("eca");
+  const int unfold = joints.findTrajectory(eca, "eca_unfold");
+  ASSERT_GE(unfold, 0);
+  uvms::testing::AllocationCounter counter;
+  const auto run = [&](int ticks) {
+    for (int i = 0; i < ticks; ++i) {
+      vehicle.navigation.sample_.linear_velocity.x() = 0.01 * std::sin(0.1 * (now / 0.01));
+      tick();
+    }
+  };
+  std::size_t allocations = 0;
+  // Free flight with a task switch running.
+  ASSERT_EQ(solver().setEnabled(roles().probe_pose, true), CommandResult::kOk);
+  counter = {};
+  run(200);
+  allocations += counter.count();
+  // A trajectory on the ECA (the switch itself is a tree-tick call, not timed).
+  ASSERT_EQ(joints.startTrajectory(eca, unfold, now), "");
+  counter = {};
+  run(200);
+  allocations += counter.count();
+  // Docked: surge, sway and yaw in thrust mode, with a touch in contact.
+  pipeline.vehicleActuation().controller().setVelocityControl(
+      {false, false, true, false, false, false});
+  pipeline.contact().beginTouch(tip * Eigen::Translation3d(0.0, 0.0, 0.02), 20.0);
+  ASSERT_EQ(solver().setEnabled(roles().probe_compliant_pose, true), CommandResult::kOk);
+  vehicle.ft.sample_.wrench[2] = -15.0;
+  counter = {};
+  run(300);
+  allocations += counter.count();
+  EXPECT_TRUE(pipeline.state().contact.touching);
+  // A device fault and back.
+  vehicle.eca.health_.state = drivers::DeviceState::kFault;
+  counter = {};
+  run(20);
+  vehicle.eca.health_.state = drivers::DeviceState::kOk;
+  run(20);
+  allocations += counter.count();
+  EXPECT_EQ(allocations, 0U);
+  EXPECT_EQ(pipeline.state().status, TickStatus::kOk);
+}
+
+TEST_F(Pipeline, PistonPositionCommandsReachThePistonDevice) {
+  JointControlStage& joints = pipeline.jointControl();
+  ASSERT_TRUE(joints.commandPiston(joints.pistonJoint().upper));
+  tick();
+  EXPECT_DOUBLE_EQ(vehicle.piston.position[0], joints.pistonJoint().upper);
+  EXPECT_FALSE(joints.commandPiston(joints.pistonJoint().upper + 1.0));
+}
+
+}  // namespace
+}  // namespace uvms::mission

@@ -1,0 +1,121 @@
+// The mission loop over scripted devices and a scripted tree: the tree
+// ticks once every control_rate / tree_rate control ticks, the observers see
+// every tick, the time limit halts a tree that never ends, the runtime is
+// stopped at the end either way, and each control tick's CPU time comes
+// from the injected clock.
+
+#include "mission/runtime/mission_loop.hpp"
+
+#include <gtest/gtest.h>
+
+#include "mission/bt/document.hpp"
+#include "mission/bt/factory.hpp"
+#include "tests/mission/runtime/scripted_devices.hpp"
+
+namespace uvms::mission {
+namespace {
+
+/// Time steps with the loop; nothing to wait for.
+class ManualDriver final : public LoopDriver {
+ public:
+  double now() const noexcept override { return clock.now(); }
+  void waitForTick() noexcept override { ++waits; }
+  void afterTick(double period) noexcept override { clock.advance(period); }
+  ManualClock clock;
+  int waits = 0;
+};
+
+/// Each reading 10 microseconds after the previous one.
+class SteppingCpuClock final : public Clock {
+ public:
+  double now() const noexcept override { return 1e-5 * static_cast<double>(readings_++); }
+
+ private:
+  mutable long readings_ = 0;
+};
+
+class CountingObserver final : public LoopObserver {
+ public:
+  void afterControlTick(double) override { ++control_ticks; }
+  void afterTreeTick(double now) override { tree_ticks.push_back(now); }
+  int control_ticks = 0;
+  std::vector<double> tree_ticks;
+};
+
+class NoLocalizer final : public StructureLocalizer {
+ public:
+  void recordPose(double, const Eigen::Isometry3d&) noexcept override {}
+  void start(double) override {}
+  Progress poll(double, StructureFix&) override { return Progress::kRunning; }
+};
+
+struct Loop : ::testing::Test {
+  testing::ScriptedVehicle vehicle;
+  NoLocalizer localizer;
+  VehicleRuntime runtime{
+      loadRuntimeConfig(ConfigNode::loadFile(UVMS_SOURCE_DIR "/apps/config/girona1000.yaml")),
+      vehicle.devices(), localizer};
+  ManualDriver driver;
+  SteppingCpuClock cpu;
+  CountingObserver observer;
+
+  std::unique_ptr<bt::Tree> tree(const std::string& statuses) {
+    bt::NodeFactory factory;
+    bt::registerScriptedLeaves(factory);
+    const bt::TreeDocument document = bt::parseDocument(
+        "main_tree: T\ntrees:\n  T:\n    root: {type: ScriptedAction, name: work, ports: "
+        "{statuses: \"" +
+            statuses + "\"}}\n",
+        "loop_test.yaml");
+    return bt::buildTree(document, factory, driver.clock);
+  }
+};
+
+TEST_F(Loop, TheTreeTicksAtItsRateAndTheObserversEveryTick) {
+  const auto work = tree("RUNNING,RUNNING,SUCCESS");
+  MissionLoop loop(runtime, *work, driver, cpu, /*tree_rate=*/10.0, /*max_time=*/60.0);
+  loop.addObserver(observer);
+  const LoopResult result = loop.run();
+  EXPECT_EQ(result.status, bt::Status::Success);
+  EXPECT_FALSE(result.timed_out);
+  // Tree ticks at control ticks 0, 10 and 20 (100 Hz control, 10 Hz tree).
+  EXPECT_EQ(result.control_ticks, 21);
+  EXPECT_EQ(observer.control_ticks, 21);
+  EXPECT_EQ(driver.waits, 21);
+  ASSERT_EQ(observer.tree_ticks.size(), 3U);
+  EXPECT_NEAR(observer.tree_ticks[1] - observer.tree_ticks[0], 0.1, 1e-12);
+  EXPECT_NEAR(observer.tree_ticks[2], 0.2, 1e-12);
+  // The runtime was stopped: its devices are offline.
+  EXPECT_EQ(vehicle.bravo.health().state, drivers::DeviceState::kOffline);
+  EXPECT_EQ(runtime.state().status, TickStatus::kOk);
+}
+
+TEST_F(Loop, TheTimeLimitHaltsATreeThatNeverEnds) {
+  const auto forever = tree("RUNNING");
+  MissionLoop loop(runtime, *forever, driver, cpu, 10.0, /*max_time=*/1.0);
+  const LoopResult result = loop.run();
+  EXPECT_EQ(result.status, bt::Status::Failure);
+  EXPECT_TRUE(result.timed_out);
+  EXPECT_EQ(forever->status(), bt::Status::Idle);  // halted
+  EXPECT_NEAR(driver.clock.now(), 1.01, 1e-9);
+  EXPECT_EQ(vehicle.thrusters.health().state, drivers::DeviceState::kOffline);
+}
+
+TEST_F(Loop, EachControlTicksCpuTimeIsMeasuredWithTheInjectedClock) {
+  const auto work = tree("RUNNING,SUCCESS");
+  MissionLoop loop(runtime, *work, driver, cpu, 10.0, 60.0);
+  const LoopResult result = loop.run();
+  EXPECT_EQ(result.tick_cpu.ticks, 11U);
+  EXPECT_DOUBLE_EQ(result.tick_cpu.median, 1e-5);
+  EXPECT_DOUBLE_EQ(result.tick_cpu.max, 1e-5);
+}
+
+TEST_F(Loop, ABadTreeRateOrTimeLimitIsRefused) {
+  const auto work = tree("SUCCESS");
+  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 0.0, 60.0), std::invalid_argument);
+  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 30.0, 60.0), std::invalid_argument);
+  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 10.0, -1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace uvms::mission
