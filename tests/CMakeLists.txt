@@ -5,21 +5,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(uvms_test_support STATIC
-  support/allocation_counter.cpp
-  support/random_configuration.cpp)
-target_include_directories(uvms_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(uvms_test_support PUBLIC uvms::core GTest::gtest GTest::gmock)
-target_compile_definitions(uvms_test_support PRIVATE UVMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-uvms_target_warnings(uvms_test_support)
-
-# uvms_gtest(<name> SOURCES ... DEPS ... [LABELS ...]) builds one gtest binary
-# and registers its tests with ctest (discovered when ctest runs, so cross
-# builds can discover through the emulator).
+# uvms_gtest(<name> [BARE] SOURCES ... DEPS ... [LABELS ...]) builds one gtest
+# binary and registers its tests with ctest (discovered when ctest runs, so
+# cross builds can discover through the emulator). Every binary links the
+# allocation counter (tests/support/allocation_counter.hpp), through
+# uvms_test_support, or alone with BARE.
 function(uvms_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "BARE" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE uvms_test_support GTest::gtest_main ${ARG_DEPS})
+  if(ARG_BARE)
+    target_link_libraries(${name} PRIVATE uvms_allocation_counter)
+  else()
+    target_link_libraries(${name} PRIVATE uvms_test_support)
+  endif()
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${ARG_DEPS})
   target_compile_definitions(${name} PRIVATE
     UVMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     UVMS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -49,6 +48,7 @@ function(uvms_pytest name)
     ENVIRONMENT "UVMS_SOURCE_DIR=${PROJECT_SOURCE_DIR};UVMS_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endfunction()
 
+add_subdirectory(support)
 foreach(dir
     libuvms/config libuvms/model libuvms/kinematics libuvms/tp libuvms/force libuvms/vehicle
     libuvms/control libuvms/localization

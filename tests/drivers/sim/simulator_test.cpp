@@ -355,13 +355,19 @@ TEST(Simulator, ControlTickAndPhysicsStepDoNotAllocate) {
     sim.step(kTick);
     const bool docked = sim.plant().magnet().attached();
     const bool probing = sim.plant().outputs().probe_penetration > 0.0;
+    // The commands live outside the counted loop: a temporary VectorXd is a
+    // heap allocation of the test, not of the simulator.
+    Eigen::VectorXd setpoints(6);
+    const Eigen::VectorXd bravo_still = Eigen::VectorXd::Zero(6);
+    const Eigen::VectorXd eca_still = Eigen::VectorXd::Zero(4);
     uvms::testing::AllocationCounter counter;
     for (int i = 0; i < 300; ++i) {
       updateAll(sim);
+      setpoints.setConstant(0.1 * std::sin(0.01 * i));
+      sim.thrusters().commandSetpoints(setpoints);
       // Hold the arms still so that the contact persists.
-      sim.thrusters().commandSetpoints(Eigen::VectorXd::Constant(6, 0.1 * std::sin(0.01 * i)));
-      sim.bravoArm().commandVelocity(Eigen::VectorXd::Zero(6));
-      sim.ecaArm().commandVelocity(Eigen::VectorXd::Zero(4));
+      sim.bravoArm().commandVelocity(bravo_still);
+      sim.ecaArm().commandVelocity(eca_still);
       sim.step(kTick);
     }
     EXPECT_EQ(counter.count(), 0u);

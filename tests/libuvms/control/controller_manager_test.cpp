@@ -8,7 +8,6 @@
 #include "libuvms/control/joint_position_controller.hpp"
 #include "libuvms/control/joint_trajectory_controller.hpp"
 #include "tests/libuvms/control/fake_joints.hpp"
-#include "tests/libuvms/vehicle/malloc_counter.hpp"
 #include "tests/support/allocation_counter.hpp"
 #include "tests/support/random_configuration.hpp"
 
@@ -150,7 +149,6 @@ TEST_F(ControllerManagerTest, UpdateAndAcceptedSwitchesDoNotAllocate) {
   const std::vector<std::string> to_trajectory = {"bravo_trajectory"};
   ASSERT_TRUE(manager.switchControllers(arms, none, 0.0));
   testing::AllocationCounter counter;
-  testing::MallocCounter mallocs;
   for (int i = 0; i < 200; ++i) {
     if (i % 50 == 25) {
       manager.switchControllers(to_velocity, to_trajectory, 0.01 * i);
@@ -161,7 +159,6 @@ TEST_F(ControllerManagerTest, UpdateAndAcceptedSwitchesDoNotAllocate) {
     joints.step(0.01);
   }
   EXPECT_EQ(counter.count(), 0U);
-  EXPECT_EQ(mallocs.count(), 0U);
 }
 
 std::string errorOf(ControllerManager& manager, const std::string& yaml) {

@@ -5,7 +5,6 @@
 
 #include "libuvms/control/controller_manager.hpp"
 #include "tests/libuvms/control/fake_joints.hpp"
-#include "tests/libuvms/vehicle/malloc_counter.hpp"
 #include "tests/support/allocation_counter.hpp"
 #include "tests/support/random_configuration.hpp"
 
@@ -84,14 +83,12 @@ TEST_F(JointGroupVelocityControllerTest, StoppingAndStartingCommandRest) {
 TEST_F(JointGroupVelocityControllerTest, DoesNotAllocate) {
   Eigen::VectorXd zeta = Eigen::VectorXd::Zero(model.nv);
   testing::AllocationCounter counter;
-  testing::MallocCounter mallocs;
   for (int i = 0; i < 500; ++i) {
     zeta[12] = 0.001 * i;
     bravo.setCommandFromZeta(zeta);
     manager.update(0.01 * i, 0.01);
   }
   EXPECT_EQ(counter.count(), 0U);
-  EXPECT_EQ(mallocs.count(), 0U);
 }
 
 TEST(JointGroupVelocityController, RefusesJointsWithoutAVelocityInterface) {

@@ -4,7 +4,6 @@
 
 #include "libuvms/control/controller_manager.hpp"
 #include "tests/libuvms/control/fake_joints.hpp"
-#include "tests/libuvms/vehicle/malloc_counter.hpp"
 #include "tests/support/allocation_counter.hpp"
 #include "tests/support/random_configuration.hpp"
 
@@ -85,14 +84,12 @@ TEST_F(JointPositionControllerTest, UpdateDoesNotAllocate) {
   auto& piston = manager.get<JointPositionController>("eca_piston_position");
   ASSERT_TRUE(manager.switchControllers({"eca_piston_position"}, {}, now));
   testing::AllocationCounter counter;
-  testing::MallocCounter mallocs;
   for (int i = 0; i < 300; ++i) {
     piston.setSetpoint(0.0002 * i);
     manager.update(now, kDt);
     joints.step(kDt);
   }
   EXPECT_EQ(counter.count(), 0U);
-  EXPECT_EQ(mallocs.count(), 0U);
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 
 #include "libuvms/control/controller_manager.hpp"
 #include "tests/libuvms/control/fake_joints.hpp"
-#include "tests/libuvms/vehicle/malloc_counter.hpp"
 #include "tests/support/allocation_counter.hpp"
 #include "tests/support/random_configuration.hpp"
 
@@ -252,7 +251,6 @@ TEST_F(JointTrajectoryControllerTest, FollowAndUpdateDoNotAllocate) {
   const JointTrajectory& unfold = trajectories.at("bravo_unfold");
   const JointTrajectory& fold = trajectories.at("bravo_fold");
   testing::AllocationCounter counter;
-  testing::MallocCounter mallocs;
   jtc.follow(unfold, now);
   for (int i = 0; i < 600; ++i) {
     if (i == 300) {
@@ -261,7 +259,6 @@ TEST_F(JointTrajectoryControllerTest, FollowAndUpdateDoNotAllocate) {
     tick();
   }
   EXPECT_EQ(counter.count(), 0U);
-  EXPECT_EQ(mallocs.count(), 0U);
   EXPECT_EQ(jtc.status().state, TrajectoryState::kExecuting);
 }
 

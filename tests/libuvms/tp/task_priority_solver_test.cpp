@@ -164,6 +164,10 @@ TEST_F(SolverTest, TicksAndCommandsDoNotAllocate) {
   int passes_above_one = 0;
   const int activations_before = solver_.report("joint_limits")->activations;
   tick();
+  // A named vector: an expression such as Vector6d::Zero() bound to the
+  // solver's Eigen::Ref<const VectorXd> parameter is evaluated into a heap
+  // temporary.
+  const Eigen::Matrix<double, 6, 1> no_feed_forward = Eigen::Matrix<double, 6, 1>::Zero();
   testing::AllocationCounter counter;
   for (int step = 0; step < 3000; ++step) {
     if (step % 10 == 0) {
@@ -192,7 +196,7 @@ TEST_F(SolverTest, TicksAndCommandsDoNotAllocate) {
       solver_.setSetpoint("auv_heading", 0.1 * offset(rng));
       solver_.setSetpoint("auv_position", config_.vehicle_pose.translation());
       solver_.setSetpoint("auv_velocity", Eigen::Vector4d(-0.1, 0.0, 0.0, 0.0));
-      solver_.setFeedForward("bravo_ee_compliant_pose", Eigen::Matrix<double, 6, 1>::Zero());
+      solver_.setFeedForward("bravo_ee_compliant_pose", no_feed_forward);
       solver_.setEnabled("no_such_task", true);
       solver_.report("bravo_ee_pose");
     }

@@ -7,7 +7,6 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
-#include "tests/libuvms/vehicle/malloc_counter.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 namespace uvms {
@@ -253,13 +252,11 @@ TEST(ThrustAllocator, AllocatesAndMapsToSetpointsWithoutAllocating) {
     }
   }
   testing::AllocationCounter counter;
-  testing::MallocCounter mallocs;
   for (const auto& w : requests) {
     allocator.allocate(w, result);
     thrustToSetpoints(girona(), result.thrust, setpoints);
   }
   EXPECT_EQ(counter.count(), 0U);
-  EXPECT_EQ(mallocs.count(), 0U);
   EXPECT_LE(setpoints.cwiseAbs().maxCoeff(), 1.0);
 }
 

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include "libuvms/config/config_node.hpp"
-#include "tests/libuvms/vehicle/malloc_counter.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 namespace uvms {
@@ -133,12 +132,10 @@ TEST(ThrusterPolynomial, DoesNotAllocate) {
   const auto p = girona();
   double sum = 0.0;
   testing::AllocationCounter counter;
-  testing::MallocCounter mallocs;
   for (int i = -100; i <= 100; ++i) {
     sum += p.thrustForSetpoint(p.setpointForThrust(0.9 * i));
   }
   EXPECT_EQ(counter.count(), 0U);
-  EXPECT_EQ(mallocs.count(), 0U);
   EXPECT_NEAR(sum, 0.0, 1e-6);
 }
 

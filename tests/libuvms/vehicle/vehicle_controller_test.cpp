@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include "libuvms/config/config_node.hpp"
-#include "tests/libuvms/vehicle/malloc_counter.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 namespace uvms {
@@ -214,14 +213,12 @@ TEST(VehicleController, UpdateDoesNotAllocate) {
   VehicleControlInput input;
   input.velocity_setpoint << 0.3, -0.1, 0.2, 0.0, 0.0, 0.1;
   testing::AllocationCounter counter;
-  testing::MallocCounter mallocs;
   for (int i = 0; i < 1000; ++i) {
     input.velocity[kSurge] = 0.0003 * i;
     controller.update(input, kDt);
     controller.setVelocityControl(kSway, i % 100 < 50);
   }
   EXPECT_EQ(counter.count(), 0U);
-  EXPECT_EQ(mallocs.count(), 0U);
 }
 
 std::string errorOf(const std::string& yaml) {
