@@ -4,7 +4,7 @@ uvms_library(uvms_core ALIAS core
   DEPS Eigen3::Eigen yaml-cpp ${urdfdom_LIBRARIES} Ceres::ceres)
 target_include_directories(uvms_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 
-foreach(part config model kinematics tp force vehicle control localization)
+foreach(part config model kinematics tp force vehicle control localization navigation)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

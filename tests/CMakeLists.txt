@@ -51,8 +51,8 @@ endfunction()
 
 foreach(dir
     libuvms/config libuvms/model libuvms/kinematics libuvms/tp libuvms/force libuvms/vehicle
-    libuvms/control libuvms/localization
-    drivers/can drivers/serial drivers/vision drivers/sim
+    libuvms/control libuvms/localization libuvms/navigation
+    drivers/can drivers/serial drivers/vision drivers/sim drivers/nav
     mission/bt mission/nodes mission/runtime mission/trees
     apps interop e2e)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
