@@ -46,3 +46,16 @@ if(TEST interop_uvms_tp_vs_numpy)
   set_property(TEST interop_uvms_tp_vs_numpy APPEND PROPERTY ENVIRONMENT
     "UVMS_TP=$<TARGET_FILE:uvms_tp>")
 endif()
+
+# Navigation drivers (issue 17): our NMEA codecs against pynmea2, our PD0
+# decoder against dolfyn's RDI reader on recordings generated in Python.
+add_executable(nav_codec_tool nav_codec_tool.cpp)
+target_link_libraries(nav_codec_tool PRIVATE uvms::nav)
+uvms_target_warnings(nav_codec_tool)
+foreach(peer nmea_pynmea2 pd0_dolfyn)
+  uvms_pytest(interop_${peer} FILE test_${peer}.py)
+  if(TEST interop_${peer})
+    set_property(TEST interop_${peer} APPEND PROPERTY ENVIRONMENT
+      "UVMS_NAV_CODEC_TOOL=$<TARGET_FILE:nav_codec_tool>")
+  endif()
+endforeach()

@@ -1,0 +1,13 @@
+# uvms::nav — navigation sensor drivers: Teledyne PD0/PD6 DVLs and NMEA 0183
+# AHRS, GPS and depth sensors over the byte transports of drivers/serial.
+# Its own target so that the split of uvms_drivers does not touch it.
+uvms_library(uvms_nav ALIAS nav
+  SOURCES
+    nmea_framer.cpp
+    nmea_messages.cpp
+    pd0.cpp
+    pd6.cpp
+    nav_sensor_config.cpp
+    dvl_driver.cpp
+    nmea_nav_driver.cpp
+  DEPS uvms::core uvms::drivers)

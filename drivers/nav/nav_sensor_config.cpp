@@ -1,0 +1,65 @@
+#include "drivers/nav/nav_sensor_config.hpp"
+
+#include <vector>
+
+namespace uvms::drivers {
+
+namespace {
+
+// A DVL speaks PD0 or PD6; every other sensor NMEA.
+NavSensorConfig parseLink(const ConfigNode& node, std::vector<std::string> extra_keys, bool dvl) {
+  extra_keys.insert(extra_keys.end(), {"transport", "format", "latency"});
+  node.expectOnly(extra_keys);
+  NavSensorConfig link;
+  link.transport = parseByteTransportConfig(node["transport"]);
+  const std::string format = node.get<std::string>("format");
+  if (!dvl && format == "nmea") {
+    link.format = NavFormat::kNmea;
+  } else if (dvl && format == "pd0") {
+    link.format = NavFormat::kPd0;
+  } else if (dvl && format == "pd6") {
+    link.format = NavFormat::kPd6;
+  } else {
+    node["format"].fail(dvl ? "expected pd0 or pd6" : "expected nmea");
+  }
+  link.latency = node.getInRange("latency", 0.0, 1.0);
+  return link;
+}
+
+}  // namespace
+
+NavSensorsConfig NavSensorsConfig::fromConfig(const ConfigNode& node) {
+  node.expectOnly({"dvl", "ahrs", "gps", "depth"});
+  NavSensorsConfig c;
+  if (const auto dvl = node.optional("dvl")) {
+    DvlDriverConfig d;
+    d.link = parseLink(*dvl, {"beam_angle"}, true);
+    d.beam_angle_deg = dvl->getInRange("beam_angle", 1.0, 45.0);
+    c.dvl = d;
+  }
+  if (const auto ahrs = node.optional("ahrs")) {
+    NmeaDriverConfig a;
+    a.link = parseLink(*ahrs, {}, false);
+    c.ahrs = a;
+  }
+  if (const auto gps = node.optional("gps")) {
+    NmeaDriverConfig g;
+    g.link = parseLink(*gps, {"origin", "fix_stddev"}, false);
+    const ConfigNode origin = (*gps)["origin"];
+    origin.expectOnly({"latitude", "longitude"});
+    g.origin_latitude = origin.getInRange("latitude", -90.0, 90.0);
+    g.origin_longitude = origin.getInRange("longitude", -180.0, 180.0);
+    g.fix_stddev = gps->getInRange("fix_stddev", 1e-3, 1000.0);
+    c.gps = g;
+  }
+  if (const auto depth = node.optional("depth")) {
+    NmeaDriverConfig p;
+    p.link = parseLink(*depth, {"water_density", "atmospheric_pressure"}, false);
+    p.water_density = depth->getInRange("water_density", 990.0, 1050.0);
+    p.atmospheric_pressure = depth->getInRange("atmospheric_pressure", 8e4, 1.1e5);
+    c.depth = p;
+  }
+  return c;
+}
+
+}  // namespace uvms::drivers

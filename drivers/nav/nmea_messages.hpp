@@ -1,0 +1,97 @@
+#pragma once
+
+// The NMEA 0183 sentences navigation sensors emit, decoded from a checked
+// NmeaSentence (nmea_framer.hpp) and encoded back (for the simulator's
+// recordings and the interop tests). Field layouts follow NMEA 0183 as
+// implemented by pynmea2 (types/talker.py; Ashtech and RDI proprietary
+// sentences in types/proprietary/ash.py and rdi.py):
+//   $--HDT,heading,T                       true heading [deg]
+//   $--GGA,utc,lat,N,lon,E,quality,sats,hdop,alt,M,sep,M,age,station
+//   $--RMC,utc,A|V,lat,N,lon,E,sog[kn],cog[deg],ddmmyy,var,E,mode
+//   $--DPT,depth,offset[,range]            [m]
+//   $--XDR,P,value,B|P,id                  pressure transducer [bar|Pa]
+//   $PASHR,utc,heading,T,roll,pitch,heave,roll_sd,pitch_sd,heading_sd,aid,imu
+//   $PRDID,pitch,roll,heading               RDI attitude [deg]
+// Angles are degrees on the wire; roll positive starboard down, pitch
+// positive bow up, heading clockwise from north (the body frame's x
+// forward, y starboard, z down).
+
+#include <cstddef>
+#include <string_view>
+
+#include "drivers/nav/nmea_framer.hpp"
+
+namespace uvms::drivers {
+
+/// The sentence kinds we decode (by the address's last three letters, or
+/// the proprietary address).
+enum class NmeaKind { kUnknown, kHdt, kGga, kRmc, kDpt, kXdr, kPashr, kPrdid };
+NmeaKind nmeaKind(const NmeaSentence& sentence) noexcept;
+
+/// Outcome of decoding one sentence.
+enum class NmeaDecode { kOk, kMalformed, kNoFix };
+
+struct NmeaHeading {
+  double heading_deg = 0.0;
+};
+struct NmeaGga {
+  double utc_seconds = 0.0;  ///< seconds since midnight UTC
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;
+  int quality = 0;  ///< 0 no fix, 1 GPS, 2 DGPS, 4 RTK fixed, 5 RTK float...
+  int satellites = 0;
+  double hdop = 0.0;
+  double altitude = 0.0;  ///< [m] above mean sea level
+};
+struct NmeaRmc {
+  double utc_seconds = 0.0;
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;
+  double speed_knots = 0.0;
+  double course_deg = 0.0;
+};
+struct NmeaDepth {
+  double depth = 0.0;   ///< [m] field 1
+  double offset = 0.0;  ///< [m] field 2 (0 when empty)
+};
+struct NmeaPressure {
+  double pascal = 0.0;
+};
+struct NmeaAttitude {
+  double roll_deg = 0.0;
+  double pitch_deg = 0.0;
+  double heading_deg = 0.0;
+  double heave = 0.0;  ///< [m] PASHR only
+  /// One-sigma accuracies [deg] ($PASHR fields 7-9; 0 when absent).
+  double roll_sd = 0.0;
+  double pitch_sd = 0.0;
+  double heading_sd = 0.0;
+};
+
+/// Decoders: kMalformed when a field is missing or not a number where one
+/// is required; kNoFix for GGA quality 0 and RMC status V.
+[[nodiscard]] NmeaDecode decodeHdt(const NmeaSentence& s, NmeaHeading& out) noexcept;
+[[nodiscard]] NmeaDecode decodeGga(const NmeaSentence& s, NmeaGga& out) noexcept;
+[[nodiscard]] NmeaDecode decodeRmc(const NmeaSentence& s, NmeaRmc& out) noexcept;
+[[nodiscard]] NmeaDecode decodeDpt(const NmeaSentence& s, NmeaDepth& out) noexcept;
+[[nodiscard]] NmeaDecode decodeXdrPressure(const NmeaSentence& s, NmeaPressure& out) noexcept;
+[[nodiscard]] NmeaDecode decodePashr(const NmeaSentence& s, NmeaAttitude& out) noexcept;
+[[nodiscard]] NmeaDecode decodePrdid(const NmeaSentence& s, NmeaAttitude& out) noexcept;
+
+/// Encoders: write a whole sentence with checksum and "\r\n" into `buffer`
+/// and return its length (0 if it does not fit). `talker` is two letters.
+std::size_t encodeHdt(char* buffer, std::size_t capacity, std::string_view talker,
+                      const NmeaHeading& m) noexcept;
+std::size_t encodeGga(char* buffer, std::size_t capacity, std::string_view talker,
+                      const NmeaGga& m) noexcept;
+std::size_t encodeRmc(char* buffer, std::size_t capacity, std::string_view talker,
+                      const NmeaRmc& m) noexcept;
+std::size_t encodeDpt(char* buffer, std::size_t capacity, std::string_view talker,
+                      const NmeaDepth& m) noexcept;
+std::size_t encodeXdrPressure(char* buffer, std::size_t capacity, std::string_view talker,
+                              const NmeaPressure& m) noexcept;
+std::size_t encodePashr(char* buffer, std::size_t capacity, double utc_seconds,
+                        const NmeaAttitude& m) noexcept;
+std::size_t encodePrdid(char* buffer, std::size_t capacity, const NmeaAttitude& m) noexcept;
+
+}  // namespace uvms::drivers

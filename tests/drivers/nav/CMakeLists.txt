@@ -1,0 +1,7 @@
+uvms_gtest(nmea_framer_test SOURCES nmea_framer_test.cpp DEPS uvms::nav)
+uvms_gtest(nmea_messages_test SOURCES nmea_messages_test.cpp DEPS uvms::nav)
+uvms_gtest(nmea_nav_driver_test SOURCES nmea_nav_driver_test.cpp DEPS uvms::nav)
+uvms_gtest(pd0_test SOURCES pd0_test.cpp DEPS uvms::nav)
+uvms_gtest(pd6_test SOURCES pd6_test.cpp DEPS uvms::nav)
+uvms_gtest(dvl_driver_test SOURCES dvl_driver_test.cpp DEPS uvms::nav)
+uvms_gtest(nav_sensor_config_test SOURCES nav_sensor_config_test.cpp DEPS uvms::nav)

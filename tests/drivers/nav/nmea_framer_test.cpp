@@ -1,0 +1,96 @@
+#include "drivers/nav/nmea_framer.hpp"
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/allocation_counter.hpp"
+
+namespace uvms::drivers {
+namespace {
+
+// The NMEA 0183 GGA example every reference quotes (gpsd's "NMEA
+// Revealed", NovAtel's manuals): its checksum 47 is part of the example.
+const std::string kGga = "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n";
+
+std::vector<std::string> frame(NmeaFramer& framer, const std::string& bytes, std::size_t chunk) {
+  std::vector<std::string> addresses;
+  for (std::size_t at = 0; at < bytes.size();) {
+    const std::size_t n = std::min(chunk, bytes.size() - at);
+    const auto* p = reinterpret_cast<const std::uint8_t*>(bytes.data() + at);
+    std::size_t used = 0;
+    while (used < n) {
+      NmeaSentence s;
+      bool complete = false;
+      used += framer.push(p + used, n - used, s, complete);
+      if (complete)
+        addresses.emplace_back(s.address);
+    }
+    at += n;
+  }
+  return addresses;
+}
+
+TEST(NmeaFramer, ChecksumIsTheXorBetweenDollarAndStar) {
+  EXPECT_EQ(nmeaChecksum("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), 0x47);
+}
+
+TEST(NmeaFramer, SplitsFieldsIncludingEmptyOnes) {
+  NmeaFramer framer;
+  NmeaSentence s;
+  bool complete = false;
+  const auto* p = reinterpret_cast<const std::uint8_t*>(kGga.data());
+  // Consumed up to the CR that ends the sentence; the LF is for the next call.
+  EXPECT_EQ(framer.push(p, kGga.size(), s, complete), kGga.size() - 1);
+  ASSERT_TRUE(complete);
+  EXPECT_EQ(s.address, "GPGGA");
+  ASSERT_EQ(s.field_count, 14u);
+  EXPECT_EQ(s.fields[0], "123519");
+  EXPECT_EQ(s.fields[8], "545.4");
+  EXPECT_EQ(s.fields[12], "");
+  EXPECT_EQ(s.fields[13], "");
+}
+
+TEST(NmeaFramer, SurvivesChunkingGarbageAndBadSentences) {
+  std::string bad_checksum = kGga;
+  bad_checksum[bad_checksum.size() - 3] = '8';
+  const std::string stream = "\x01\x02garbage" + kGga + "$GPHDT,274.07,T\r\n" + bad_checksum +
+                             "$GPGGA,1,2*zz\r\n" + "$GPGGA,12" + kGga + std::string(200, 'x') +
+                             "\n" + kGga;
+  for (std::size_t chunk : {1u, 5u, 33u, 1000u}) {
+    NmeaFramer framer;
+    EXPECT_EQ(frame(framer, stream, chunk), (std::vector<std::string>{"GPGGA", "GPGGA", "GPGGA"}))
+        << chunk;
+    const auto& r = framer.rejects();
+    EXPECT_EQ(r[static_cast<int>(NmeaReject::kNoChecksum)], 2u);  // HDT, cut "$GPGGA,12"
+    EXPECT_EQ(r[static_cast<int>(NmeaReject::kBadChecksum)], 2u);
+    EXPECT_EQ(r[static_cast<int>(NmeaReject::kGarbage)], 2u);
+  }
+}
+
+TEST(NmeaFramer, RejectsOverlongLines) {
+  NmeaFramer framer;
+  const std::string stream = "$GP" + std::string(300, 'A') + "*00\r\n" + kGga;
+  EXPECT_EQ(frame(framer, stream, 64), std::vector<std::string>{"GPGGA"});
+  EXPECT_EQ(framer.rejects()[static_cast<int>(NmeaReject::kTooLong)], 1u);
+}
+
+TEST(NmeaFramer, FramesWithoutAllocating) {
+  NmeaFramer framer;
+  const auto* p = reinterpret_cast<const std::uint8_t*>(kGga.data());
+  const ::uvms::testing::AllocationCounter counter;
+  for (int i = 0; i < 100; ++i) {
+    std::size_t used = 0;
+    while (used < kGga.size()) {
+      NmeaSentence s;
+      bool complete = false;
+      used += framer.push(p + used, kGga.size() - used, s, complete);
+    }
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(framer.sentences(), 100u);
+}
+
+}  // namespace
+}  // namespace uvms::drivers

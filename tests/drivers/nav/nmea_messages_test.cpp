@@ -1,0 +1,143 @@
+#include "drivers/nav/nmea_messages.hpp"
+
+#include <array>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace uvms::drivers {
+namespace {
+
+NmeaSentence parse(const std::string& line, NmeaFramer& framer) {
+  NmeaSentence s;
+  bool complete = false;
+  framer.push(reinterpret_cast<const std::uint8_t*>(line.data()), line.size(), s, complete);
+  EXPECT_TRUE(complete) << line;
+  return s;
+}
+
+TEST(NmeaMessages, DecodesTheReferenceGga) {
+  NmeaFramer framer;
+  const NmeaSentence s =
+      parse("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n", framer);
+  ASSERT_EQ(nmeaKind(s), NmeaKind::kGga);
+  NmeaGga g;
+  ASSERT_EQ(decodeGga(s, g), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(g.utc_seconds, 12 * 3600 + 35 * 60 + 19);
+  EXPECT_NEAR(g.latitude_deg, 48.0 + 7.038 / 60.0, 1e-12);
+  EXPECT_NEAR(g.longitude_deg, 11.0 + 31.0 / 60.0, 1e-12);
+  EXPECT_EQ(g.quality, 1);
+  EXPECT_EQ(g.satellites, 8);
+  EXPECT_DOUBLE_EQ(g.hdop, 0.9);
+  EXPECT_DOUBLE_EQ(g.altitude, 545.4);
+}
+
+TEST(NmeaMessages, EncodedSentencesDecodeToTheSameValues) {
+  NmeaFramer framer;
+  std::array<char, 160> buffer{};
+  NmeaGga g;
+  g.utc_seconds = 3600.0 * 9 + 60 * 7 + 5.25;
+  g.latitude_deg = -41.9812345;
+  g.longitude_deg = -2.8234567;
+  g.quality = 2;
+  g.satellites = 11;
+  g.hdop = 0.8;
+  g.altitude = -1.5;
+  std::size_t n = encodeGga(buffer.data(), buffer.size(), "GN", g);
+  ASSERT_GT(n, 0u);
+  NmeaGga back;
+  ASSERT_EQ(decodeGga(parse(std::string(buffer.data(), n), framer), back), NmeaDecode::kOk);
+  EXPECT_NEAR(back.latitude_deg, g.latitude_deg, 1e-8);
+  EXPECT_NEAR(back.longitude_deg, g.longitude_deg, 1e-8);
+  EXPECT_NEAR(back.utc_seconds, g.utc_seconds, 1e-3);
+  EXPECT_EQ(back.quality, 2);
+
+  NmeaAttitude a;
+  a.roll_deg = -3.25;
+  a.pitch_deg = 1.5;
+  a.heading_deg = 359.5;
+  a.heave = 0.1;
+  a.roll_sd = 0.02;
+  a.pitch_sd = 0.03;
+  a.heading_sd = 0.2;
+  n = encodePashr(buffer.data(), buffer.size(), 100.0, a);
+  NmeaAttitude att;
+  const NmeaSentence ashr = parse(std::string(buffer.data(), n), framer);
+  ASSERT_EQ(nmeaKind(ashr), NmeaKind::kPashr);
+  ASSERT_EQ(decodePashr(ashr, att), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(att.roll_deg, -3.25);
+  EXPECT_DOUBLE_EQ(att.pitch_deg, 1.5);
+  EXPECT_DOUBLE_EQ(att.heading_deg, 359.5);
+  EXPECT_DOUBLE_EQ(att.heading_sd, 0.2);
+
+  n = encodePrdid(buffer.data(), buffer.size(), a);
+  ASSERT_EQ(decodePrdid(parse(std::string(buffer.data(), n), framer), att), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(att.pitch_deg, 1.5);
+
+  n = encodeHdt(buffer.data(), buffer.size(), "HE", NmeaHeading{274.07});
+  NmeaHeading h;
+  ASSERT_EQ(decodeHdt(parse(std::string(buffer.data(), n), framer), h), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(h.heading_deg, 274.07);
+
+  n = encodeDpt(buffer.data(), buffer.size(), "SD", NmeaDepth{12.345, 0.5});
+  NmeaDepth d;
+  ASSERT_EQ(decodeDpt(parse(std::string(buffer.data(), n), framer), d), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(d.depth, 12.345);
+  EXPECT_DOUBLE_EQ(d.offset, 0.5);
+
+  n = encodeXdrPressure(buffer.data(), buffer.size(), "YX", NmeaPressure{201325.0});
+  NmeaPressure p;
+  ASSERT_EQ(decodeXdrPressure(parse(std::string(buffer.data(), n), framer), p), NmeaDecode::kOk);
+  EXPECT_NEAR(p.pascal, 201325.0, 1e-6);
+
+  NmeaRmc r;
+  r.utc_seconds = 10.0;
+  r.latitude_deg = 41.5;
+  r.longitude_deg = 2.25;
+  r.speed_knots = 1.25;
+  r.course_deg = 90.5;
+  n = encodeRmc(buffer.data(), buffer.size(), "GP", r);
+  NmeaRmc rb;
+  ASSERT_EQ(decodeRmc(parse(std::string(buffer.data(), n), framer), rb), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(rb.speed_knots, 1.25);
+  EXPECT_NEAR(rb.latitude_deg, 41.5, 1e-9);
+}
+
+TEST(NmeaMessages, RejectsMalformedFieldsAndReportsNoFix) {
+  NmeaFramer framer;
+  const auto line = [](const std::string& body) {
+    char tail[8];
+    std::snprintf(tail, sizeof(tail), "*%02X\r\n", nmeaChecksum(body));
+    return "$" + body + tail;
+  };
+  NmeaGga g;
+  EXPECT_EQ(decodeGga(parse(line("GPGGA,123519,,,,,0,00,,,M,,M,,"), framer), g),
+            NmeaDecode::kNoFix);
+  EXPECT_EQ(
+      decodeGga(
+          parse(line("GPGGA,123519,4807.038,X,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), framer), g),
+      NmeaDecode::kMalformed);
+  EXPECT_EQ(
+      decodeGga(
+          parse(line("GPGGA,123519,4807.0a8,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), framer), g),
+      NmeaDecode::kMalformed);
+  EXPECT_EQ(
+      decodeGga(parse(line("GPGGA,123519,4860.000,N,01131.000,E,1,08,0.9,545.4,M,,M,,"), framer),
+                g),
+      NmeaDecode::kMalformed);
+  NmeaRmc r;
+  EXPECT_EQ(decodeRmc(parse(line("GPRMC,123519,V,,,,,,,230394,,,N"), framer), r),
+            NmeaDecode::kNoFix);
+  NmeaHeading h;
+  EXPECT_EQ(decodeHdt(parse(line("HEHDT,,T"), framer), h), NmeaDecode::kMalformed);
+  EXPECT_EQ(decodeHdt(parse(line("HEHDT,400.0,T"), framer), h), NmeaDecode::kMalformed);
+  NmeaAttitude a;
+  EXPECT_EQ(decodePashr(parse(line("PASHR,123519.00,10.0,T,1.0"), framer), a),
+            NmeaDecode::kMalformed);
+  NmeaPressure p;
+  EXPECT_EQ(decodeXdrPressure(parse(line("YXXDR,C,12.0,C,TEMP"), framer), p),
+            NmeaDecode::kMalformed);
+}
+
+}  // namespace
+}  // namespace uvms::drivers

@@ -1,0 +1,142 @@
+#include "drivers/nav/pd0.hpp"
+
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/drivers/nav/pd0_writer.hpp"
+#include "tests/support/allocation_counter.hpp"
+
+namespace uvms::drivers {
+namespace {
+
+using testing::Pd0Fields;
+using testing::writePd0;
+
+TEST(Pd0, DecodesLeadersAndBottomTrack) {
+  const std::vector<std::uint8_t> bytes = writePd0(Pd0Fields{});
+  Pd0Ensemble e;
+  Pd0Reject reason{};
+  ASSERT_TRUE(decodePd0(bytes.data(), bytes.size(), e, reason));
+  ASSERT_TRUE(e.has_fixed && e.has_variable && e.has_bottom);
+  EXPECT_EQ(e.fixed.firmware_version, 51);
+  EXPECT_EQ(e.fixed.beams, 4);
+  EXPECT_EQ(e.fixed.coordinates(), Pd0Coordinates::kInstrument);
+  EXPECT_DOUBLE_EQ(e.fixed.beam_angle_deg, 25.0);
+  EXPECT_EQ(e.variable.ensemble_number, 42u);
+  EXPECT_DOUBLE_EQ(e.variable.heading_deg, 274.07);
+  EXPECT_DOUBLE_EQ(e.variable.pitch_deg, -1.23);
+  EXPECT_DOUBLE_EQ(e.variable.roll_deg, 4.56);
+  EXPECT_DOUBLE_EQ(e.variable.depth, 12.3);
+  EXPECT_DOUBLE_EQ(e.variable.temperature_c, 12.34);
+  EXPECT_DOUBLE_EQ(e.variable.sound_speed, 1500.0);
+  EXPECT_DOUBLE_EQ(e.variable.pressure_pa, 123450.0);
+  EXPECT_EQ(e.variable.rtc[0], 26);
+  EXPECT_DOUBLE_EQ(e.bottom.range[0], 12.34);
+  EXPECT_DOUBLE_EQ(e.bottom.range[3], 700.0);  // needs the range MSB byte
+  EXPECT_DOUBLE_EQ(e.bottom.velocity[0], 0.512);
+  EXPECT_DOUBLE_EQ(e.bottom.velocity[1], -0.256);
+  EXPECT_TRUE(e.bottom.valid[3]);
+  EXPECT_EQ(e.bottom.correlation[2], 200);
+  EXPECT_EQ(e.skipped_types, 0);
+}
+
+TEST(Pd0, MarksBadVelocitiesAndSkipsUnknownTypesByOffset) {
+  Pd0Fields f;
+  f.velocity_mm_s[2] = -32768;
+  f.extra_type = true;
+  f.coordinate_transform = 0x1F;  // earth
+  const std::vector<std::uint8_t> bytes = writePd0(f);
+  Pd0Ensemble e;
+  Pd0Reject reason{};
+  ASSERT_TRUE(decodePd0(bytes.data(), bytes.size(), e, reason));
+  EXPECT_FALSE(e.bottom.valid[2]);
+  EXPECT_TRUE(e.bottom.valid[1]);
+  EXPECT_EQ(e.skipped_types, 1);
+  EXPECT_EQ(e.fixed.coordinates(), Pd0Coordinates::kEarth);
+  EXPECT_DOUBLE_EQ(e.bottom.range[0], 12.34);
+}
+
+TEST(Pd0, RejectsBadChecksumOffsetsAndTruncatedTypes) {
+  Pd0Ensemble e;
+  Pd0Reject reason{};
+  std::vector<std::uint8_t> bytes = writePd0(Pd0Fields{});
+  bytes[40] ^= 0x01;
+  EXPECT_FALSE(decodePd0(bytes.data(), bytes.size(), e, reason));
+  EXPECT_EQ(reason, Pd0Reject::kBadChecksum);
+
+  // An offset beyond the ensemble (checksum fixed up to match).
+  bytes = writePd0(Pd0Fields{});
+  const std::size_t length = bytes.size() - 2;
+  testing::putU16(bytes, 10, static_cast<std::uint16_t>(length + 10));
+  std::uint16_t sum = 0;
+  for (std::size_t i = 0; i < length; ++i)
+    sum = static_cast<std::uint16_t>(sum + bytes[i]);
+  testing::putU16(bytes, length, sum);
+  EXPECT_FALSE(decodePd0(bytes.data(), bytes.size(), e, reason));
+  EXPECT_EQ(reason, Pd0Reject::kBadOffsets);
+
+  // Bottom track cut to 20 bytes: its fields are not all there.
+  bytes = writePd0(Pd0Fields{});
+  const std::size_t bottom = bytes[10] | (bytes[11] << 8);
+  bytes.resize(bottom + 20 + 2);
+  testing::putU16(bytes, 2, static_cast<std::uint16_t>(bottom + 20));
+  sum = 0;
+  for (std::size_t i = 0; i < bottom + 20; ++i)
+    sum = static_cast<std::uint16_t>(sum + bytes[i]);
+  testing::putU16(bytes, bottom + 20, sum);
+  EXPECT_FALSE(decodePd0(bytes.data(), bytes.size(), e, reason));
+  EXPECT_EQ(reason, Pd0Reject::kTruncatedType);
+}
+
+TEST(Pd0Framer, ReassemblesChunksAndResynchronizesAfterGarbage) {
+  std::vector<std::uint8_t> stream{0x01, 0x7F, 0x02, 0x7F, 0x7F, 0xFF};  // garbage, a false start
+  const std::vector<std::uint8_t> first = writePd0(Pd0Fields{});
+  Pd0Fields f2;
+  f2.ensemble = 43;
+  std::vector<std::uint8_t> corrupt = writePd0(f2);
+  corrupt[30] ^= 0x10;
+  Pd0Fields f3;
+  f3.ensemble = 44;
+  const std::vector<std::uint8_t> third = writePd0(f3);
+  stream.insert(stream.end(), first.begin(), first.end());
+  stream.insert(stream.end(), corrupt.begin(), corrupt.end());
+  stream.insert(stream.end(), third.begin(), third.end());
+
+  for (std::size_t chunk : {1u, 7u, 64u, 4096u}) {
+    Pd0Framer framer;
+    std::vector<std::uint32_t> numbers;
+    Pd0Ensemble e;
+    for (std::size_t at = 0; at < stream.size();) {
+      const std::size_t n = std::min(chunk, stream.size() - at);
+      std::size_t taken = 0;
+      while (taken < n) {
+        taken += framer.feed(stream.data() + at + taken, n - taken);
+        while (framer.next(e))
+          numbers.push_back(e.variable.ensemble_number);
+      }
+      at += n;
+    }
+    EXPECT_EQ(numbers, (std::vector<std::uint32_t>{42, 44})) << "chunk " << chunk;
+    EXPECT_GE(framer.rejects()[static_cast<int>(Pd0Reject::kBadChecksum)], 1u);
+    EXPECT_GT(framer.rejects()[static_cast<int>(Pd0Reject::kGarbageBytes)], 0u);
+    EXPECT_EQ(framer.ensembles(), 2u);
+  }
+}
+
+TEST(Pd0Framer, DecodesWithoutAllocating) {
+  const std::vector<std::uint8_t> bytes = writePd0(Pd0Fields{});
+  Pd0Framer framer;
+  Pd0Ensemble e;
+  const ::uvms::testing::AllocationCounter counter;
+  for (int i = 0; i < 10; ++i) {
+    std::size_t at = 0;
+    while (at < bytes.size())
+      at += framer.feed(bytes.data() + at, bytes.size() - at);
+    EXPECT_TRUE(framer.next(e));
+  }
+  EXPECT_EQ(counter.count(), 0u);
+}
+
+}  // namespace
+}  // namespace uvms::drivers

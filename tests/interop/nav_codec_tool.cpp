@@ -1,0 +1,254 @@
+// A seam for the navigation interop tests: exposes our NMEA and PD0 codecs
+// to Python peers (pynmea2, dolfyn) on the command line.
+//
+//   nav_codec_tool nmea-decode FILE   -> one JSON line per decoded sentence, then counters
+//   nav_codec_tool nmea-encode FILE   -> sentences from "kind values..." lines, to stdout
+//   nav_codec_tool pd0-decode FILE    -> one JSON line per ensemble, then counters
+//
+// FILE is read whole and fed to the streaming parsers in 7-byte chunks, so
+// the reassembly path is what the peers check.
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "drivers/nav/nmea_framer.hpp"
+#include "drivers/nav/nmea_messages.hpp"
+#include "drivers/nav/pd0.hpp"
+
+namespace {
+
+using namespace uvms::drivers;
+
+constexpr std::size_t kChunk = 7;
+
+std::vector<std::uint8_t> readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  return {s.begin(), s.end()};
+}
+
+void printAttitude(const char* kind, const NmeaAttitude& a) {
+  std::printf(
+      "{\"kind\": \"%s\", \"roll\": %.17g, \"pitch\": %.17g, \"heading\": %.17g, \"heave\": %.17g, "
+      "\"roll_sd\": %.17g, \"pitch_sd\": %.17g, \"heading_sd\": %.17g}\n",
+      kind, a.roll_deg, a.pitch_deg, a.heading_deg, a.heave, a.roll_sd, a.pitch_sd, a.heading_sd);
+}
+
+void printSentence(const NmeaSentence& s) {
+  const auto fail = [&](NmeaDecode r) {
+    std::printf("{\"kind\": \"error\", \"address\": \"%.*s\", \"result\": \"%s\"}\n",
+                static_cast<int>(s.address.size()), s.address.data(),
+                r == NmeaDecode::kNoFix ? "no_fix" : "malformed");
+  };
+  switch (nmeaKind(s)) {
+    case NmeaKind::kHdt: {
+      NmeaHeading h;
+      if (const auto r = decodeHdt(s, h); r != NmeaDecode::kOk)
+        return fail(r);
+      std::printf("{\"kind\": \"hdt\", \"heading\": %.17g}\n", h.heading_deg);
+      return;
+    }
+    case NmeaKind::kGga: {
+      NmeaGga g;
+      if (const auto r = decodeGga(s, g); r != NmeaDecode::kOk)
+        return fail(r);
+      std::printf(
+          "{\"kind\": \"gga\", \"utc\": %.17g, \"latitude\": %.17g, \"longitude\": %.17g, "
+          "\"quality\": %d, \"satellites\": %d, \"hdop\": %.17g, \"altitude\": %.17g}\n",
+          g.utc_seconds, g.latitude_deg, g.longitude_deg, g.quality, g.satellites, g.hdop,
+          g.altitude);
+      return;
+    }
+    case NmeaKind::kRmc: {
+      NmeaRmc m;
+      if (const auto r = decodeRmc(s, m); r != NmeaDecode::kOk)
+        return fail(r);
+      std::printf(
+          "{\"kind\": \"rmc\", \"utc\": %.17g, \"latitude\": %.17g, \"longitude\": %.17g, "
+          "\"speed_knots\": %.17g, \"course\": %.17g}\n",
+          m.utc_seconds, m.latitude_deg, m.longitude_deg, m.speed_knots, m.course_deg);
+      return;
+    }
+    case NmeaKind::kDpt: {
+      NmeaDepth d;
+      if (const auto r = decodeDpt(s, d); r != NmeaDecode::kOk)
+        return fail(r);
+      std::printf("{\"kind\": \"dpt\", \"depth\": %.17g, \"offset\": %.17g}\n", d.depth, d.offset);
+      return;
+    }
+    case NmeaKind::kXdr: {
+      NmeaPressure p;
+      if (const auto r = decodeXdrPressure(s, p); r != NmeaDecode::kOk)
+        return fail(r);
+      std::printf("{\"kind\": \"xdr\", \"pascal\": %.17g}\n", p.pascal);
+      return;
+    }
+    case NmeaKind::kPashr: {
+      NmeaAttitude a;
+      if (const auto r = decodePashr(s, a); r != NmeaDecode::kOk)
+        return fail(r);
+      printAttitude("pashr", a);
+      return;
+    }
+    case NmeaKind::kPrdid: {
+      NmeaAttitude a;
+      if (const auto r = decodePrdid(s, a); r != NmeaDecode::kOk)
+        return fail(r);
+      printAttitude("prdid", a);
+      return;
+    }
+    case NmeaKind::kUnknown:
+      std::printf("{\"kind\": \"unknown\"}\n");
+      return;
+  }
+}
+
+int nmeaDecode(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = readFile(path);
+  NmeaFramer framer;
+  for (std::size_t at = 0; at < bytes.size(); at += kChunk) {
+    const std::size_t n = std::min(kChunk, bytes.size() - at);
+    std::size_t used = 0;
+    while (used < n) {
+      NmeaSentence s;
+      bool complete = false;
+      used += framer.push(bytes.data() + at + used, n - used, s, complete);
+      if (complete)
+        printSentence(s);
+    }
+  }
+  const auto& r = framer.rejects();
+  std::printf(
+      "{\"kind\": \"counters\", \"sentences\": %llu, \"no_checksum\": %llu, \"bad_checksum\": "
+      "%llu, \"too_long\": %llu, \"garbage\": %llu}\n",
+      static_cast<unsigned long long>(framer.sentences()),
+      static_cast<unsigned long long>(r[static_cast<int>(NmeaReject::kNoChecksum)]),
+      static_cast<unsigned long long>(r[static_cast<int>(NmeaReject::kBadChecksum)]),
+      static_cast<unsigned long long>(r[static_cast<int>(NmeaReject::kTooLong)]),
+      static_cast<unsigned long long>(r[static_cast<int>(NmeaReject::kGarbage)]));
+  return 0;
+}
+
+// Lines "kind v1 v2 ..." with the fields of the kind's struct, in order.
+int nmeaEncode(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::array<char, 200> buffer{};
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string kind;
+    f >> kind;
+    std::size_t n = 0;
+    if (kind == "hdt") {
+      NmeaHeading h;
+      f >> h.heading_deg;
+      n = encodeHdt(buffer.data(), buffer.size(), "HE", h);
+    } else if (kind == "gga") {
+      NmeaGga g;
+      f >> g.utc_seconds >> g.latitude_deg >> g.longitude_deg >> g.quality >> g.satellites >>
+          g.hdop >> g.altitude;
+      n = encodeGga(buffer.data(), buffer.size(), "GP", g);
+    } else if (kind == "rmc") {
+      NmeaRmc m;
+      f >> m.utc_seconds >> m.latitude_deg >> m.longitude_deg >> m.speed_knots >> m.course_deg;
+      n = encodeRmc(buffer.data(), buffer.size(), "GP", m);
+    } else if (kind == "dpt") {
+      NmeaDepth d;
+      f >> d.depth >> d.offset;
+      n = encodeDpt(buffer.data(), buffer.size(), "SD", d);
+    } else if (kind == "xdr") {
+      NmeaPressure p;
+      f >> p.pascal;
+      n = encodeXdrPressure(buffer.data(), buffer.size(), "YX", p);
+    } else if (kind == "pashr" || kind == "prdid") {
+      NmeaAttitude a;
+      double utc = 0.0;
+      f >> utc >> a.roll_deg >> a.pitch_deg >> a.heading_deg >> a.heave >> a.roll_sd >>
+          a.pitch_sd >> a.heading_sd;
+      n = kind == "pashr" ? encodePashr(buffer.data(), buffer.size(), utc, a)
+                          : encodePrdid(buffer.data(), buffer.size(), a);
+    }
+    if (!f || n == 0) {
+      std::cerr << "cannot encode: " << line << "\n";
+      return 1;
+    }
+    std::fwrite(buffer.data(), 1, n, stdout);
+  }
+  return 0;
+}
+
+int pd0Decode(const std::string& path) {
+  const std::vector<std::uint8_t> bytes = readFile(path);
+  Pd0Framer framer;
+  Pd0Ensemble e;
+  const auto print = [](const Pd0Ensemble& x) {
+    const auto& b = x.bottom;
+    const auto& v = x.variable;
+    std::printf(
+        "{\"ensemble\": %u, \"coordinates\": %d, \"beam_angle\": %.17g, \"beams\": %d, "
+        "\"firmware\": [%d, %d], \"heading\": %.17g, \"pitch\": %.17g, \"roll\": %.17g, "
+        "\"depth\": %.17g, \"temperature\": %.17g, \"sound_speed\": %.17g, \"pressure_pa\": %.17g, "
+        "\"rtc\": [%d, %d, %d, %d, %d, %d, %d], \"has_bottom\": %s, "
+        "\"range\": [%.17g, %.17g, %.17g, %.17g], "
+        "\"velocity\": [%s, %s, %s, %s], \"correlation\": [%d, %d, %d, %d], "
+        "\"percent_good\": [%d, %d, %d, %d], \"skipped\": %d}\n",
+        v.ensemble_number, static_cast<int>(x.fixed.coordinates()), x.fixed.beam_angle_deg,
+        x.fixed.beams, x.fixed.firmware_version, x.fixed.firmware_revision, v.heading_deg,
+        v.pitch_deg, v.roll_deg, v.depth, v.temperature_c, v.sound_speed, v.pressure_pa, v.rtc[0],
+        v.rtc[1], v.rtc[2], v.rtc[3], v.rtc[4], v.rtc[5], v.rtc[6], x.has_bottom ? "true" : "false",
+        b.range[0], b.range[1], b.range[2], b.range[3],
+        b.valid[0] ? std::to_string(b.velocity[0]).c_str() : "null",
+        b.valid[1] ? std::to_string(b.velocity[1]).c_str() : "null",
+        b.valid[2] ? std::to_string(b.velocity[2]).c_str() : "null",
+        b.valid[3] ? std::to_string(b.velocity[3]).c_str() : "null", b.correlation[0],
+        b.correlation[1], b.correlation[2], b.correlation[3], b.percent_good[0], b.percent_good[1],
+        b.percent_good[2], b.percent_good[3], x.skipped_types);
+  };
+  for (std::size_t at = 0; at < bytes.size(); at += kChunk) {
+    const std::size_t n = std::min(kChunk, bytes.size() - at);
+    std::size_t used = 0;
+    while (used < n) {
+      used += framer.feed(bytes.data() + at + used, n - used);
+      while (framer.next(e))
+        print(e);
+    }
+  }
+  const auto& r = framer.rejects();
+  std::printf(
+      "{\"counters\": true, \"ensembles\": %llu, \"bad_checksum\": %llu, \"bad_length\": %llu, "
+      "\"garbage_bytes\": %llu}\n",
+      static_cast<unsigned long long>(framer.ensembles()),
+      static_cast<unsigned long long>(r[static_cast<int>(Pd0Reject::kBadChecksum)]),
+      static_cast<unsigned long long>(r[static_cast<int>(Pd0Reject::kBadLength)]),
+      static_cast<unsigned long long>(r[static_cast<int>(Pd0Reject::kGarbageBytes)]));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.size() == 2 && args[0] == "nmea-decode")
+      return nmeaDecode(args[1]);
+    if (args.size() == 2 && args[0] == "nmea-encode")
+      return nmeaEncode(args[1]);
+    if (args.size() == 2 && args[0] == "pd0-decode")
+      return pd0Decode(args[1]);
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "usage: nav_codec_tool nmea-decode|nmea-encode|pd0-decode FILE\n";
+  return 2;
+}
