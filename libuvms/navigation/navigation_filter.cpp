@@ -132,13 +132,21 @@ void NavigationFilter::predict(double dt, const Eigen::Vector3d& rate,
   state_.velocity += accel * dt;
   state_.orientation = (state_.orientation * expSo3(omega * dt)).normalized();
 
-  ErrorCovariance f = ErrorCovariance::Identity();
+  // P <- F P F^T with F = I + E, E nonzero only in the blocks dp/dv = I dt,
+  // dp/dtheta = A, dv/dtheta = B, dtheta/dbg = C. Row blocks first (F P),
+  // then column blocks (. F^T); in the order p, v, theta each update reads
+  // blocks not yet updated, so both passes run in place.
   const Eigen::Matrix3d force_skew = skew(force_ned);
-  f.block<3, 3>(kP, kV).diagonal().setConstant(dt);
-  f.block<3, 3>(kP, kTh) = -0.5 * dt * dt * force_skew;
-  f.block<3, 3>(kV, kTh) = -dt * force_skew;
-  f.block<3, 3>(kTh, kBg) = -dt * r;
-  covariance_ = (f * covariance_ * f.transpose()).eval();
+  const Eigen::Matrix3d a = -0.5 * dt * dt * force_skew;
+  const Eigen::Matrix3d b = -dt * force_skew;
+  const Eigen::Matrix3d c = -dt * r;
+  ErrorCovariance& p = covariance_;
+  p.middleRows<3>(kP) += dt * p.middleRows<3>(kV) + a * p.middleRows<3>(kTh);
+  p.middleRows<3>(kV) += b * p.middleRows<3>(kTh);
+  p.middleRows<3>(kTh) += c * p.middleRows<3>(kBg);
+  p.middleCols<3>(kP) += dt * p.middleCols<3>(kV) + p.middleCols<3>(kTh) * a.transpose();
+  p.middleCols<3>(kV) += p.middleCols<3>(kTh) * b.transpose();
+  p.middleCols<3>(kTh) += p.middleCols<3>(kBg) * c.transpose();
 
   // Accelerometer white noise enters velocity and position together; the
   // gyro's enters attitude; bias and unmodelled acceleration are walks.
@@ -168,9 +176,10 @@ bool NavigationFilter::correct(const Eigen::Matrix<double, M, 1>& residual,
     return false;  // also rejects NaN
   const Eigen::Matrix<double, kErrorStateDim, M> k = pht * s_inverse;
   const Eigen::Matrix<double, kErrorStateDim, 1> dx = k * residual;
-  // Joseph form: stays symmetric positive definite with rounding.
-  const ErrorCovariance ikh = ErrorCovariance::Identity() - k * h;
-  covariance_ = (ikh * covariance_ * ikh.transpose() + k * noise * k.transpose()).eval();
+  // P - K S K^T (= (I - K H) P for the optimal gain), symmetrized: a
+  // twelfth of the Joseph form's cost, and in double precision at these
+  // condition numbers as accurate (the NEES test would show otherwise).
+  covariance_.noalias() -= k * pht.transpose();
   covariance_ = (0.5 * (covariance_ + covariance_.transpose())).eval();
 
   state_.position += dx.template segment<3>(kP);
