@@ -14,7 +14,6 @@
 #include "mission/bt/dot.hpp"
 #include "mission/bt/factory.hpp"
 #include "mission/nodes/mission_nodes.hpp"
-#include "mission/nodes/unbound_robot.hpp"
 
 namespace {
 
@@ -27,14 +26,13 @@ constexpr const char* kUsage =
     "Each FILE is checked with the files it includes. --dot writes Graphviz of all trees.\n"
     "Exit status: 0 no errors, 1 errors, 2 usage error.\n";
 
-// The node types bt_check knows: the built-ins and the scripted test leaves.
-// The mission's node types are known too, so that the mission trees check;
-// their Robot is never called because checking builds no node.
+// The node types bt_check knows: the built-ins, the scripted test leaves and
+// the mission's node types (registered as the mission registers them; they
+// need a robot only when a tree is built, which checking never does).
 uvms::bt::NodeFactory makeFactory() {
-  static uvms::mission::UnboundRobot robot;
   uvms::bt::NodeFactory factory;
   uvms::bt::registerScriptedLeaves(factory);
-  uvms::mission::registerMissionNodes(factory, robot);
+  uvms::mission::registerMissionNodes(factory);
   return factory;
 }
 

@@ -233,9 +233,11 @@ int run(int argc, char** argv) {
   uvms::mission::VehicleRuntime runtime(runtime_config, devices, localizer);
 
   uvms::bt::NodeFactory factory;
-  uvms::mission::registerMissionNodes(factory, runtime);
+  uvms::mission::registerMissionNodes(factory);
   const std::unique_ptr<uvms::bt::Tree> tree =
-      uvms::bt::loadTree(options.tree_path, factory, sim.clock());
+      uvms::bt::loadTree(options.tree_path, factory, sim.clock(),
+                         uvms::mission::missionBindings(
+                             {runtime, runtime, runtime, runtime, runtime, runtime, runtime}));
   tree->blackboard().set("feedforward_factor", feedforward_factor);
   tree->blackboard().set("contact_force", contact_force);
   tree->blackboard().set("contact_threshold", contact_threshold);

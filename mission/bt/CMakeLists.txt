@@ -4,6 +4,7 @@
 uvms_library(uvms_bt ALIAS bt
   SOURCES
     analysis.cpp
+    bindings.cpp
     blackboard.cpp
     check.cpp
     composites.cpp

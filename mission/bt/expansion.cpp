@@ -216,7 +216,11 @@ class Expander {
         }
       } else {
         port.where = given->where;
-        if (!given->variable.empty()) {
+        if (!given->variable.empty() && declaration.literal_only) {
+          sink_.error(given->where, info.type + ": port '" + port.name +
+                                        "' takes a literal (it is resolved when the tree is "
+                                        "built), not a {variable}");
+        } else if (!given->variable.empty()) {
           port.variable = use(scope, given->variable, type, given->where);
           port.variable_name = given->variable;
           literals[port.name] = nullptr;

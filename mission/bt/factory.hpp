@@ -53,14 +53,6 @@ class LiteralView {
   std::map<std::string, const std::any*> literals_;
 };
 
-/// Thrown by a NodeTypeInfo::check hook: the literal of `port` is invalid.
-class PortValueError : public std::runtime_error {
- public:
-  PortValueError(std::string port_name, const std::string& message)
-      : std::runtime_error(message), port(std::move(port_name)) {}
-  std::string port;
-};
-
 using NodeCreator = std::function<std::unique_ptr<Node>(const NodeConfig&)>;
 
 /// Everything the loader and the analysis know about a node type.

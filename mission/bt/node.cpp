@@ -114,8 +114,12 @@ void Node::setStatus(Status status, bool halted) noexcept {
 
 Status Node::fail(std::string_view message) noexcept {
   error_this_tick_ = true;
-  context_->recordError(*this, message);
+  reportError(message);
   return Status::Failure;
+}
+
+void Node::reportError(std::string_view message) noexcept {
+  context_->recordError(*this, message);
 }
 
 bool Node::isBound(std::string_view port) const noexcept {

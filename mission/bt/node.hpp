@@ -39,6 +39,7 @@
 #include <string_view>
 #include <vector>
 
+#include "mission/bt/bindings.hpp"
 #include "mission/bt/blackboard.hpp"
 #include "mission/bt/port.hpp"
 #include "mission/bt/status.hpp"
@@ -70,6 +71,33 @@ struct NodeConfig {
   /// Tick-duration budget [s]; <= 0 means the tree's default budget.
   double budget = 0.0;
   TreeContext* context = nullptr;
+  /// The objects given to buildTree (valid during construction only).
+  const Bindings* bindings = nullptr;
+
+  /// The bound T (see Bindings); throws BtError when there is none.
+  template <typename T>
+  T& bound() const {
+    if (bindings == nullptr) {
+      throw BtError("node type '" + type + "' needs objects bound to the tree (bt::Bindings)");
+    }
+    return bindings->get<T>();
+  }
+  /// The literal (or default) of input `port`, read while the node is built
+  /// (a name to resolve, say); throws PortValueError when the port is bound
+  /// to a variable or holds another type. Declare such ports literalOnly().
+  template <typename T>
+  const T& literal(const std::string& port) const {
+    for (const PortBinding& binding : ports) {
+      if (binding.declaration->name == port) {
+        const T* value = binding.literal != nullptr ? std::any_cast<T>(binding.literal) : nullptr;
+        if (value == nullptr) {
+          throw PortValueError(port, "needs a literal value when the tree is built");
+        }
+        return *value;
+      }
+    }
+    throw PortValueError(port, "is not a port of " + type);
+  }
 };
 
 /// A node of a behaviour tree. Parents call tick() and halt(); derived
@@ -154,6 +182,8 @@ class Node {
 
   /// Reports a runtime error for this node (it fails this tick) and returns FAILURE.
   Status fail(std::string_view message) noexcept;
+  /// Reports a runtime error without failing the tick (from onHalt, say).
+  void reportError(std::string_view message) noexcept;
 
  private:
   friend class TreeBuilder;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <typeindex>
+#include <utility>
 
 namespace uvms::bt {
 
@@ -20,6 +21,15 @@ enum class PortDirection { Input, Output, InOut };
 /// "input", "output" or "inout".
 const char* toString(PortDirection direction) noexcept;
 
+/// The literal of `port` is invalid: thrown by a NodeTypeInfo::check hook
+/// (when the tree is checked) or by a node's constructor (when it is built).
+class PortValueError : public std::runtime_error {
+ public:
+  PortValueError(std::string port_name, const std::string& message)
+      : std::runtime_error(message), port(std::move(port_name)) {}
+  std::string port;
+};
+
 /// One port of a node type.
 struct PortDeclaration {
   std::string name;
@@ -28,6 +38,19 @@ struct PortDeclaration {
   /// Used when the YAML leaves the port out (inputs only). Empty: required.
   std::any default_value;
   std::string description;
+  /// Takes a literal only, never a {variable}: the node reads it when the
+  /// tree is built (a task or controller name resolved into a handle).
+  bool literal_only = false;
+
+  /// This declaration, taking literals only (inputs only).
+  PortDeclaration literalOnly() const {
+    if (direction != PortDirection::Input) {
+      throw std::logic_error("port '" + name + "': only input ports can be literal-only");
+    }
+    PortDeclaration copy = *this;
+    copy.literal_only = true;
+    return copy;
+  }
 
   /// This declaration with a default value (its type must be the port's).
   template <typename T>
@@ -47,31 +70,25 @@ struct PortDeclaration {
 /// An input port of type T (required unless `.withDefault(v)` is added).
 template <typename T>
 PortDeclaration inputPort(std::string name, std::string description = {}) {
-  return PortDeclaration{std::move(name),
-                         std::type_index(typeid(T)),
-                         PortDirection::Input,
-                         {},
-                         std::move(description)};
+  return PortDeclaration{std::move(name),        std::type_index(typeid(T)),
+                         PortDirection::Input,   {},
+                         std::move(description), false};
 }
 
 /// An output port of type T; it may be left unbound (writes are then dropped).
 template <typename T>
 PortDeclaration outputPort(std::string name, std::string description = {}) {
-  return PortDeclaration{std::move(name),
-                         std::type_index(typeid(T)),
-                         PortDirection::Output,
-                         {},
-                         std::move(description)};
+  return PortDeclaration{std::move(name),        std::type_index(typeid(T)),
+                         PortDirection::Output,  {},
+                         std::move(description), false};
 }
 
 /// A port read and written in place (always bound to a `{variable}`).
 template <typename T>
 PortDeclaration inoutPort(std::string name, std::string description = {}) {
-  return PortDeclaration{std::move(name),
-                         std::type_index(typeid(T)),
-                         PortDirection::InOut,
-                         {},
-                         std::move(description)};
+  return PortDeclaration{std::move(name),        std::type_index(typeid(T)),
+                         PortDirection::InOut,   {},
+                         std::move(description), false};
 }
 
 }  // namespace uvms::bt

@@ -22,7 +22,8 @@ std::string joinDiagnostics(const std::vector<Diagnostic>& diagnostics) {
 class TreeBuilder {
  public:
   static std::unique_ptr<Tree> build(Expansion& expansion, const NodeFactory& factory,
-                                     const Clock& clock, std::uint64_t hash) {
+                                     const Clock& clock, const Bindings& bindings,
+                                     std::uint64_t hash) {
     std::unique_ptr<Tree> tree(new Tree(clock, factory.sharedTypes()));
     tree->id_ = expansion.tree_id;
     tree->document_hash_ = hash;
@@ -42,13 +43,21 @@ class TreeBuilder {
       }
       tree->scopes_.push_back(std::move(blackboard));
     }
-    tree->root_ = create(*tree, *expansion.root, nullptr);
+    DiagnosticSink sink;
+    tree->root_ = create(*tree, *expansion.root, nullptr, bindings, sink);
+    if (sink.errors() > 0) {
+      throw TreeError(sink.sorted());
+    }
     tree->context_->reserve(tree->order_.size());
     return tree;
   }
 
  private:
-  static Node* create(Tree& tree, const ExpandedNode& x, Node* parent) {
+  // A node whose constructor refuses (a name the robot lacks, nothing bound)
+  // becomes a diagnostic at its port or its node; its subtree is skipped and
+  // the rest still built, so one load reports every such problem.
+  static Node* create(Tree& tree, const ExpandedNode& x, Node* parent, const Bindings& bindings,
+                      DiagnosticSink& sink) {
     NodeConfig config;
     config.type = x.info->type;
     config.name = x.name;
@@ -56,6 +65,7 @@ class TreeBuilder {
     config.kind = x.info->kind;
     config.budget = x.def->budget;
     config.context = tree.context_.get();
+    config.bindings = &bindings;
     for (const ExpandedPort& port : x.ports) {
       PortBinding binding;
       binding.declaration = port.declaration;
@@ -66,7 +76,19 @@ class TreeBuilder {
       }
       config.ports.push_back(binding);
     }
-    std::unique_ptr<Node> node = x.info->create(config);
+    std::unique_ptr<Node> node;
+    try {
+      node = x.info->create(config);
+    } catch (const PortValueError& e) {
+      const auto port = std::find_if(x.ports.begin(), x.ports.end(),
+                                     [&](const ExpandedPort& p) { return p.name == e.port; });
+      sink.error(port != x.ports.end() ? port->where : x.def->where,
+                 x.path + " (" + x.info->type + "): port '" + e.port + "': " + e.what());
+      return nullptr;
+    } catch (const std::exception& e) {
+      sink.error(x.def->where, x.path + " (" + x.info->type + "): " + e.what());
+      return nullptr;
+    }
     if (!node) {
       throw BtError("node type '" + x.info->type + "' created no node for " + x.path);
     }
@@ -77,7 +99,10 @@ class TreeBuilder {
     tree.owned_.push_back(std::move(node));
     tree.infos_.push_back(x.info);
     for (const ExpandedNode& child : x.children) {
-      raw->children_.push_back(create(tree, child, raw));
+      raw->children_.push_back(create(tree, child, raw, bindings, sink));
+    }
+    if (sink.errors() > 0) {
+      return raw;
     }
     raw->onBuilt();
     return raw;
@@ -188,6 +213,12 @@ void Tree::disableTiming() noexcept {
 
 std::unique_ptr<Tree> buildTree(const TreeDocument& document, const NodeFactory& factory,
                                 const Clock& clock, const std::string& tree_id) {
+  return buildTree(document, factory, clock, Bindings(), tree_id);
+}
+
+std::unique_ptr<Tree> buildTree(const TreeDocument& document, const NodeFactory& factory,
+                                const Clock& clock, const Bindings& bindings,
+                                const std::string& tree_id) {
   const std::string id = tree_id.empty() ? document.defaultTree() : tree_id;
   if (id.empty()) {
     std::string ids;
@@ -205,12 +236,18 @@ std::unique_ptr<Tree> buildTree(const TreeDocument& document, const NodeFactory&
   if (sink.errors() > 0 || !expansion.root) {
     throw TreeError(sink.sorted());
   }
-  return TreeBuilder::build(expansion, factory, clock, document.hash());
+  return TreeBuilder::build(expansion, factory, clock, bindings, document.hash());
 }
 
 std::unique_ptr<Tree> loadTree(const std::string& path, const NodeFactory& factory,
                                const Clock& clock, const std::string& tree_id) {
   return buildTree(loadDocument(path), factory, clock, tree_id);
+}
+
+std::unique_ptr<Tree> loadTree(const std::string& path, const NodeFactory& factory,
+                               const Clock& clock, const Bindings& bindings,
+                               const std::string& tree_id) {
+  return buildTree(loadDocument(path), factory, clock, bindings, tree_id);
 }
 
 }  // namespace uvms::bt

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "libuvms/common/clock.hpp"
+#include "mission/bt/bindings.hpp"
 #include "mission/bt/blackboard.hpp"
 #include "mission/bt/document.hpp"
 #include "mission/bt/factory.hpp"
@@ -107,11 +108,20 @@ class Tree {
 
 /// Builds tree `tree_id` (empty: document.defaultTree()) after checkTree();
 /// throws TreeError with every problem when there is any error (warnings do
-/// not stop it). `clock` gives the mission time and must outlive the tree.
+/// not stop it), including nodes whose constructor refused their ports (a
+/// name the robot lacks) or found nothing bound. `clock` gives the mission
+/// time and must outlive the tree, and so must the objects in `bindings`.
+std::unique_ptr<Tree> buildTree(const TreeDocument& document, const NodeFactory& factory,
+                                const Clock& clock, const Bindings& bindings,
+                                const std::string& tree_id = "");
+/// A tree whose nodes need no bound objects.
 std::unique_ptr<Tree> buildTree(const TreeDocument& document, const NodeFactory& factory,
                                 const Clock& clock, const std::string& tree_id = "");
 
 /// loadDocument(path) + buildTree.
+std::unique_ptr<Tree> loadTree(const std::string& path, const NodeFactory& factory,
+                               const Clock& clock, const Bindings& bindings,
+                               const std::string& tree_id = "");
 std::unique_ptr<Tree> loadTree(const std::string& path, const NodeFactory& factory,
                                const Clock& clock, const std::string& tree_id = "");
 

@@ -11,7 +11,8 @@ using bt::Status;
 
 class SetPhase final : public bt::ActionNode {
  public:
-  SetPhase(const bt::NodeConfig& config, Robot& robot) : ActionNode(config), robot_(robot) {}
+  SetPhase(const bt::NodeConfig& config, MissionBookkeeping& bookkeeping)
+      : ActionNode(config), bookkeeping_(bookkeeping) {}
 
  private:
   Status onStart() override {
@@ -19,20 +20,22 @@ class SetPhase final : public bt::ActionNode {
     if (phase == nullptr) {
       return Status::Failure;
     }
-    robot_.reportPhase(*phase);
+    bookkeeping_.reportPhase(*phase);
     return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  MissionBookkeeping& bookkeeping_;
 };
 
 }  // namespace
 
-void registerBookkeepingNodes(bt::NodeFactory& factory, Robot& robot) {
-  markInstantaneous(factory.registerAction(
-      "SetPhase", {inputPort<std::string>("phase", "mission phase name")},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<SetPhase>(c, robot); }));
+void registerBookkeepingNodes(bt::NodeFactory& factory) {
+  markInstantaneous(
+      factory.registerAction("SetPhase", {inputPort<std::string>("phase", "mission phase name")},
+                             [](const bt::NodeConfig& c) {
+                               return std::make_unique<SetPhase>(c, c.bound<MissionBookkeeping>());
+                             }));
 }
 
 }  // namespace uvms::mission

@@ -11,49 +11,57 @@ using bt::Status;
 
 class SwitchControllers final : public bt::ActionNode {
  public:
-  SwitchControllers(const bt::NodeConfig& config, Robot& robot)
-      : ActionNode(config), robot_(robot) {}
+  SwitchControllers(const bt::NodeConfig& config, ArmsInterface& arms)
+      : ActionNode(config),
+        arms_(arms),
+        start_(resolveControllers(config, arms, "start")),
+        stop_(resolveControllers(config, arms, "stop")) {}
 
  private:
+  static std::vector<ControllerId> resolveControllers(const bt::NodeConfig& config,
+                                                      const ArmsInterface& arms,
+                                                      const std::string& port) {
+    return resolveNames(config, port, "controller",
+                        [&](const std::string& name) { return arms.findController(name); });
+  }
+
   Status onStart() override {
-    const auto* start = getInput<std::string>("start");
-    const auto* stop = getInput<std::string>("stop");
-    if (start == nullptr || stop == nullptr) {
-      return Status::Failure;
-    }
-    std::string why;
-    if (!robot_.switchControllers(splitNames(*start), splitNames(*stop), why)) {
-      return fail("controller switch refused: " + why);
+    if (const CommandOutcome switched = arms_.switchControllers(start_, stop_); !switched) {
+      return fail("controller switch refused: " + switched.reason);
     }
     return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  ArmsInterface& arms_;
+  const std::vector<ControllerId> start_;
+  const std::vector<ControllerId> stop_;
 };
 
 class FollowManipulatorTrajectory final : public TimedAction {
  public:
-  FollowManipulatorTrajectory(const bt::NodeConfig& config, Robot& robot)
-      : TimedAction(config), robot_(robot) {}
+  FollowManipulatorTrajectory(const bt::NodeConfig& config, ArmsInterface& arms)
+      : TimedAction(config),
+        arms_(arms),
+        arm_(resolveName(config, "arm", "arm",
+                         [&](const std::string& name) { return arms.findArm(name); })),
+        trajectory_(resolveName(
+            config, "trajectory", "trajectory of this arm",
+            [&](const std::string& name) { return arms.findTrajectory(arm_, name); })) {}
 
  private:
   Status onStart() override {
-    const auto* arm = getInput<std::string>("arm");
-    const auto* trajectory = getInput<std::string>("trajectory");
-    if (arm == nullptr || trajectory == nullptr || !startClock()) {
+    if (!startClock()) {
       return Status::Failure;
     }
-    std::string why;
-    if (!robot_.startTrajectory(*arm, *trajectory, why)) {
-      return fail("trajectory '" + *trajectory + "' on '" + *arm + "' refused: " + why);
+    if (const CommandOutcome started = arms_.startTrajectory(arm_, trajectory_); !started) {
+      return fail("trajectory refused: " + started.reason);
     }
-    arm_ = *arm;
     return Status::Running;
   }
 
   Status onRunning() override {
-    switch (robot_.trajectoryProgress(arm_)) {
+    switch (arms_.trajectoryProgress(arm_)) {
       case Progress::kSucceeded:
         return Status::Success;
       case Progress::kFailed:
@@ -62,36 +70,46 @@ class FollowManipulatorTrajectory final : public TimedAction {
         break;
     }
     if (timedOut()) {
-      robot_.cancelTrajectory(arm_);
-      return Status::Failure;
+      const CommandOutcome cancelled = arms_.cancelTrajectory(arm_);
+      return cancelled ? Status::Failure
+                       : fail("timed out; cancelling refused: " + cancelled.reason);
     }
     return Status::Running;
   }
 
-  void onHalted() override { robot_.cancelTrajectory(arm_); }
+  void onHalted() override {
+    if (const CommandOutcome cancelled = arms_.cancelTrajectory(arm_); !cancelled) {
+      reportError("cancelling the trajectory refused: " + cancelled.reason);
+    }
+  }
 
-  Robot& robot_;
-  std::string arm_;
+  ArmsInterface& arms_;
+  const ArmId arm_;
+  const TrajectoryId trajectory_;
 };
 
 }  // namespace
 
-void registerControllerNodes(bt::NodeFactory& factory, Robot& robot) {
+void registerControllerNodes(bt::NodeFactory& factory) {
   markInstantaneous(factory.registerAction(
       "SwitchControllers",
       {inputPort<std::string>("start", "comma-separated controller names")
-           .withDefault(std::string()),
+           .withDefault(std::string())
+           .literalOnly(),
        inputPort<std::string>("stop", "comma-separated controller names")
-           .withDefault(std::string())},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<SwitchControllers>(c, robot); }));
-  markBoundedByTimeout(
-      factory.registerAction("FollowManipulatorTrajectory",
-                             {inputPort<std::string>("arm", "eca or bravo"),
-                              inputPort<std::string>("trajectory", "predefined trajectory name"),
-                              inputPort<double>("timeout", "[s]").withDefault(60.0)},
-                             [&robot](const bt::NodeConfig& c) {
-                               return std::make_unique<FollowManipulatorTrajectory>(c, robot);
-                             }));
+           .withDefault(std::string())
+           .literalOnly()},
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<SwitchControllers>(c, c.bound<ArmsInterface>());
+      }));
+  markBoundedByTimeout(factory.registerAction(
+      "FollowManipulatorTrajectory",
+      {inputPort<std::string>("arm", "eca or bravo").literalOnly(),
+       inputPort<std::string>("trajectory", "predefined trajectory name").literalOnly(),
+       inputPort<double>("timeout", "[s]").withDefault(60.0)},
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<FollowManipulatorTrajectory>(c, c.bound<ArmsInterface>());
+      }));
 }
 
 }  // namespace uvms::mission

@@ -11,21 +11,23 @@ using bt::Status;
 
 class TareForceSensor final : public bt::ActionNode {
  public:
-  TareForceSensor(const bt::NodeConfig& config, Robot& robot) : ActionNode(config), robot_(robot) {}
+  TareForceSensor(const bt::NodeConfig& config, ForceInterface& force)
+      : ActionNode(config), force_(force) {}
 
  private:
   Status onStart() override {
-    robot_.tareForceSensor();
+    force_.tareForceSensor();
     return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  ForceInterface& force_;
 };
 
 class SetFeedForward final : public bt::ActionNode {
  public:
-  SetFeedForward(const bt::NodeConfig& config, Robot& robot) : ActionNode(config), robot_(robot) {}
+  SetFeedForward(const bt::NodeConfig& config, ForceInterface& force)
+      : ActionNode(config), force_(force) {}
 
  private:
   Status onStart() override {
@@ -36,23 +38,27 @@ class SetFeedForward final : public bt::ActionNode {
     if (!(*factor >= 0.0 && *factor <= 1.0)) {
       return fail("factor must be in [0, 1]");
     }
-    robot_.setFeedForwardFactor(*factor);
+    if (const CommandOutcome set = force_.setFeedForwardFactor(*factor); !set) {
+      return fail("feed-forward factor refused: " + set.reason);
+    }
     return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  ForceInterface& force_;
 };
 
 }  // namespace
 
-void registerForceNodes(bt::NodeFactory& factory, Robot& robot) {
-  markInstantaneous(factory.registerAction(
-      "TareForceSensor", {},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<TareForceSensor>(c, robot); }));
+void registerForceNodes(bt::NodeFactory& factory) {
+  markInstantaneous(factory.registerAction("TareForceSensor", {}, [](const bt::NodeConfig& c) {
+    return std::make_unique<TareForceSensor>(c, c.bound<ForceInterface>());
+  }));
   auto& feed_forward = factory.registerAction(
       "SetFeedForward", {inputPort<double>("factor", "share of the reaction compensated, [0, 1]")},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<SetFeedForward>(c, robot); });
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<SetFeedForward>(c, c.bound<ForceInterface>());
+      });
   feed_forward.check = [](const bt::LiteralView& literals, std::size_t, bt::Outcomes& outcomes) {
     const double* factor = literals.get<double>("factor");
     if (factor != nullptr && !(*factor >= 0.0 && *factor <= 1.0)) {

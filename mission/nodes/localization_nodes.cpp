@@ -14,40 +14,41 @@ using bt::Status;
 
 class LocalizeStructure final : public TimedAction {
  public:
-  LocalizeStructure(const bt::NodeConfig& config, Robot& robot)
-      : TimedAction(config), robot_(robot) {}
+  LocalizeStructure(const bt::NodeConfig& config, LocalizationInterface& localization)
+      : TimedAction(config), localization_(localization) {}
 
  private:
   Status onStart() override {
     if (!startClock()) {
       return Status::Failure;
     }
-    robot_.startLocalization();
+    localization_.startLocalization();
     return Status::Running;
   }
 
   Status onRunning() override {
-    switch (robot_.localizationProgress()) {
+    switch (localization_.localizationProgress()) {
       case Progress::kSucceeded: {
-        const StructureFix& fix = robot_.structureFix();
+        const StructureFix& fix = localization_.structureFix();
         setOutput("attach", fix.attach);
         setOutput("probes", PoseStack(fix.probes));
         return Status::Success;
       }
       case Progress::kFailed:
-        return fail("localization failed: " + robot_.structureFix().failure);
+        return fail("localization failed: " + localization_.structureFix().failure);
       case Progress::kRunning:
         break;
     }
     return timedOut() ? Status::Failure : Status::Running;
   }
 
-  Robot& robot_;
+  LocalizationInterface& localization_;
 };
 
 class PopSetpoint final : public bt::ActionNode {
  public:
-  PopSetpoint(const bt::NodeConfig& config, Robot& robot) : ActionNode(config), robot_(robot) {}
+  PopSetpoint(const bt::NodeConfig& config, MissionBookkeeping& bookkeeping)
+      : ActionNode(config), bookkeeping_(bookkeeping) {}
 
  private:
   Status onStart() override {
@@ -63,12 +64,12 @@ class PopSetpoint final : public bt::ActionNode {
     if (!setOutput("setpoint", top)) {
       return fail("output 'setpoint' is not bound");
     }
-    robot_.reportProbePoint(++popped_);
+    bookkeeping_.reportProbePoint(++popped_);
     return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  MissionBookkeeping& bookkeeping_;
   int popped_ = 0;
 };
 
@@ -88,18 +89,22 @@ class IsSetpointsStackEmpty final : public bt::ConditionNode {
 
 }  // namespace
 
-void registerLocalizationNodes(bt::NodeFactory& factory, Robot& robot) {
+void registerLocalizationNodes(bt::NodeFactory& factory) {
   markBoundedByTimeout(factory.registerAction(
       "LocalizeStructure",
       {outputPort<Eigen::Isometry3d>("attach", "magnet attach pose, NED"),
        outputPort<PoseStack>("probes", "probe setpoints, back() first"),
        inputPort<double>("timeout", "[s]").withDefault(60.0)},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<LocalizeStructure>(c, robot); }));
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<LocalizeStructure>(c, c.bound<LocalizationInterface>());
+      }));
   markInstantaneous(factory.registerAction(
       "PopSetpoint",
       {inoutPort<PoseStack>("stack", "setpoint stack"),
        outputPort<Eigen::Isometry3d>("setpoint", "the popped top")},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<PopSetpoint>(c, robot); }));
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<PopSetpoint>(c, c.bound<MissionBookkeeping>());
+      }));
   factory.registerCondition<IsSetpointsStackEmpty>(
       "IsSetpointsStackEmpty", {inputPort<PoseStack>("stack", "setpoint stack")});
 }

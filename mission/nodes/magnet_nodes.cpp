@@ -14,16 +14,18 @@ using bt::Status;
 /// Drives the piston to one end of its stroke and waits until it is there.
 class MovePiston final : public TimedAction {
  public:
-  MovePiston(const bt::NodeConfig& config, Robot& robot, bool extend)
-      : TimedAction(config), robot_(robot), extend_(extend) {}
+  MovePiston(const bt::NodeConfig& config, MagnetInterface& magnet, bool extend)
+      : TimedAction(config), magnet_(magnet), extend_(extend) {}
 
  private:
   Status onStart() override {
     if (!startClock()) {
       return Status::Failure;
     }
-    target_ = extend_ ? robot_.pistonExtended() : robot_.pistonRetracted();
-    robot_.commandPiston(target_);
+    target_ = extend_ ? magnet_.pistonExtended() : magnet_.pistonRetracted();
+    if (const CommandOutcome commanded = magnet_.commandPiston(target_); !commanded) {
+      return fail("piston command refused: " + commanded.reason);
+    }
     return Status::Running;
   }
 
@@ -32,13 +34,13 @@ class MovePiston final : public TimedAction {
     if (tolerance == nullptr) {
       return Status::Failure;
     }
-    if (std::abs(robot_.pistonPosition() - target_) <= *tolerance) {
+    if (std::abs(magnet_.pistonPosition() - target_) <= *tolerance) {
       return Status::Success;
     }
     return timedOut() ? Status::Failure : Status::Running;
   }
 
-  Robot& robot_;
+  MagnetInterface& magnet_;
   bool extend_;
   double target_ = 0.0;
 };
@@ -47,8 +49,8 @@ class MovePiston final : public TimedAction {
 /// hull (Fig. 16), so its filtered derivative falls below a negative threshold.
 class MagnetContactDetected final : public bt::ConditionNode {
  public:
-  MagnetContactDetected(const bt::NodeConfig& config, Robot& robot)
-      : ConditionNode(config), robot_(robot) {}
+  MagnetContactDetected(const bt::NodeConfig& config, VehicleInterface& vehicle)
+      : ConditionNode(config), vehicle_(vehicle) {}
 
  private:
   Status check() override {
@@ -56,30 +58,30 @@ class MagnetContactDetected final : public bt::ConditionNode {
     if (threshold == nullptr) {
       return Status::Failure;
     }
-    return robot_.surgeAcceleration() < *threshold ? Status::Success : Status::Failure;
+    return vehicle_.surgeAcceleration() < *threshold ? Status::Success : Status::Failure;
   }
 
-  Robot& robot_;
+  VehicleInterface& vehicle_;
 };
 
 }  // namespace
 
-void registerMagnetNodes(bt::NodeFactory& factory, Robot& robot) {
+void registerMagnetNodes(bt::NodeFactory& factory) {
   const std::vector<bt::PortDeclaration> ports = {
       inputPort<double>("tolerance", "[m]").withDefault(0.002),
       inputPort<double>("timeout", "[s]").withDefault(20.0)};
-  markBoundedByTimeout(factory.registerAction(
-      "ExtendMagnet", ports,
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<MovePiston>(c, robot, true); }));
-  markBoundedByTimeout(factory.registerAction(
-      "RetractMagnet", ports,
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<MovePiston>(c, robot, false); }));
+  markBoundedByTimeout(factory.registerAction("ExtendMagnet", ports, [](const bt::NodeConfig& c) {
+    return std::make_unique<MovePiston>(c, c.bound<MagnetInterface>(), true);
+  }));
+  markBoundedByTimeout(factory.registerAction("RetractMagnet", ports, [](const bt::NodeConfig& c) {
+    return std::make_unique<MovePiston>(c, c.bound<MagnetInterface>(), false);
+  }));
   factory
       .registerCondition(
           "MagnetContactDetected",
           {inputPort<double>("threshold", "filtered surge acceleration threshold [m/s^2], < 0")},
-          [&robot](const bt::NodeConfig& c) {
-            return std::make_unique<MagnetContactDetected>(c, robot);
+          [](const bt::NodeConfig& c) {
+            return std::make_unique<MagnetContactDetected>(c, c.bound<VehicleInterface>());
           })
       .check = [](const bt::LiteralView& literals, std::size_t, bt::Outcomes&) {
     const double* threshold = literals.get<double>("threshold");

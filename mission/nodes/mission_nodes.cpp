@@ -2,14 +2,26 @@
 
 namespace uvms::mission {
 
-void registerMissionNodes(bt::NodeFactory& factory, Robot& robot) {
-  registerTaskNodes(factory, robot);
-  registerControllerNodes(factory, robot);
-  registerMagnetNodes(factory, robot);
-  registerVehicleNodes(factory, robot);
-  registerForceNodes(factory, robot);
-  registerLocalizationNodes(factory, robot);
-  registerBookkeepingNodes(factory, robot);
+void registerMissionNodes(bt::NodeFactory& factory) {
+  registerTaskNodes(factory);
+  registerControllerNodes(factory);
+  registerMagnetNodes(factory);
+  registerVehicleNodes(factory);
+  registerForceNodes(factory);
+  registerLocalizationNodes(factory);
+  registerBookkeepingNodes(factory);
+}
+
+bt::Bindings missionBindings(const MissionInterfaces& interfaces) {
+  bt::Bindings bindings;
+  bindings.bind(interfaces.tasks)
+      .bind(interfaces.arms)
+      .bind(interfaces.vehicle)
+      .bind(interfaces.force)
+      .bind(interfaces.magnet)
+      .bind(interfaces.localization)
+      .bind(interfaces.bookkeeping);
+  return bindings;
 }
 
 }  // namespace uvms::mission

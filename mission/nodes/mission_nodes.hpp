@@ -39,20 +39,39 @@
 // Bookkeeping
 //   SetPhase(phase: string)  reports the mission phase (progress, summary, telemetry).
 
+#include "mission/bt/bindings.hpp"
 #include "mission/bt/factory.hpp"
 #include "mission/nodes/robot.hpp"
 
 namespace uvms::mission {
 
-void registerTaskNodes(bt::NodeFactory& factory, Robot& robot);
-void registerControllerNodes(bt::NodeFactory& factory, Robot& robot);
-void registerMagnetNodes(bt::NodeFactory& factory, Robot& robot);
-void registerVehicleNodes(bt::NodeFactory& factory, Robot& robot);
-void registerForceNodes(bt::NodeFactory& factory, Robot& robot);
-void registerLocalizationNodes(bt::NodeFactory& factory, Robot& robot);
-void registerBookkeepingNodes(bt::NodeFactory& factory, Robot& robot);
+// Registration needs no robot: the node types take their interfaces from
+// the bt::Bindings given to buildTree/loadTree (missionBindings below).
+void registerTaskNodes(bt::NodeFactory& factory);
+void registerControllerNodes(bt::NodeFactory& factory);
+void registerMagnetNodes(bt::NodeFactory& factory);
+void registerVehicleNodes(bt::NodeFactory& factory);
+void registerForceNodes(bt::NodeFactory& factory);
+void registerLocalizationNodes(bt::NodeFactory& factory);
+void registerBookkeepingNodes(bt::NodeFactory& factory);
 
 /// All of the above.
-void registerMissionNodes(bt::NodeFactory& factory, Robot& robot);
+void registerMissionNodes(bt::NodeFactory& factory);
+
+/// What the mission nodes act on: the robot's interfaces (one object may
+/// implement several) and the mission loop's bookkeeping.
+struct MissionInterfaces {
+  TaskInterface& tasks;
+  ArmsInterface& arms;
+  VehicleInterface& vehicle;
+  ForceInterface& force;
+  MagnetInterface& magnet;
+  LocalizationInterface& localization;
+  MissionBookkeeping& bookkeeping;
+};
+
+/// Bindings for buildTree/loadTree that give the mission nodes `interfaces`
+/// (which must outlive the trees built with them).
+bt::Bindings missionBindings(const MissionInterfaces& interfaces);
 
 }  // namespace uvms::mission

@@ -19,6 +19,12 @@ std::vector<std::string> splitNames(const std::string& list) {
   return names;
 }
 
+TaskId resolveTask(const bt::NodeConfig& config, const TaskInterface& tasks,
+                   const std::string& port) {
+  return resolveName(config, port, "task",
+                     [&](const std::string& name) { return tasks.findTask(name); });
+}
+
 void markInstantaneous(bt::NodeTypeInfo& info) {
   info.check = [](const bt::LiteralView&, std::size_t, bt::Outcomes& outcomes) {
     outcomes.running = false;

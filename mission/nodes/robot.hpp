@@ -1,25 +1,55 @@
 #pragma once
 
-// The robot as the mission's behaviour-tree nodes see it. The vehicle
-// runtime (mission/runtime) implements it over the real control stack; the
-// node tests implement it with a scripted fake. Every call is made from the
-// tree's tick, between control ticks, on the control thread.
+// The robot as the mission's behaviour-tree nodes see it, one small
+// interface per node family: task priority, arms (controllers and
+// trajectories), vehicle, contact force, magnet and localization. A node
+// holds only the interfaces it uses. The vehicle runtime (mission/runtime)
+// implements them over the real control stack; the node tests implement
+// them with a scripted fake. Every call is made from the tree's tick,
+// between control ticks, on the control thread.
+//
+// Names written in a tree (tasks, controllers, arms, trajectories) are
+// resolved into handles once, when the node is built: a name the robot lacks
+// fails at load, and ticking looks nothing up by name. A command that can be
+// refused returns a CommandOutcome the node must read.
+//
+// Mission bookkeeping (phases and probe-point records for the progress
+// display and the summary) is not the robot's business: MissionBookkeeping
+// is implemented by the mission loop.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "mission/nodes/command_outcome.hpp"
+
 namespace uvms::mission {
+
+/// A name resolved by the robot that issued it (an index into its own
+/// tables); only meaningful to that robot.
+template <typename Tag>
+struct Handle {
+  int index = -1;
+  friend bool operator==(Handle a, Handle b) noexcept { return a.index == b.index; }
+  friend bool operator!=(Handle a, Handle b) noexcept { return a.index != b.index; }
+};
+using TaskId = Handle<struct TaskTag>;              ///< a task-priority task
+using ControllerId = Handle<struct ControllerTag>;  ///< a joint controller
+using ArmId = Handle<struct ArmTag>;                ///< a manipulator (eca, bravo)
+using TrajectoryId = Handle<struct TrajectoryTag>;  ///< a predefined trajectory of one arm
+
+/// Body twist [m/s, rad/s]: surge, sway, heave, roll, pitch, yaw.
+using BodyTwist = Eigen::Matrix<double, 6, 1>;
 
 /// State of a robot activity an action waits on.
 enum class Progress { kRunning, kSucceeded, kFailed };
 
 /// A task's tracking state, as the task-priority solver reports it.
-struct TaskReport {
-  bool known = false;  ///< false: no task of that name
+struct TaskTracking {
   bool enabled = false;
   double position_error = 0.0;     ///< [m] (0 for tasks without a position)
   double orientation_error = 0.0;  ///< [rad] (0 for tasks without an orientation)
@@ -47,38 +77,42 @@ struct StructureFix {
   std::string failure;                    ///< why it failed (empty on success)
 };
 
-/// The mission's interface to the vehicle, the arms and their controllers.
-class Robot {
+/// The task-priority hierarchy's tasks (vehicle and arms alike).
+class TaskInterface {
  public:
-  virtual ~Robot() = default;
-
-  // --- task priority ---
-  virtual bool hasTask(std::string_view task) const = 0;
-  virtual void setTaskEnabled(std::string_view task, bool enabled) = 0;
+  virtual ~TaskInterface() = default;
+  /// The task called `name`, or nullopt when the hierarchy has none.
+  virtual std::optional<TaskId> findTask(std::string_view name) const = 0;
+  virtual CommandOutcome setTaskEnabled(TaskId task, bool enabled) = 0;
   /// Target pose of a pose / position / heading task, in NED.
-  virtual void setTaskTarget(std::string_view task, const Eigen::Isometry3d& target) = 0;
-  /// Feed-forward body twist of the vehicle velocity task [m/s, rad/s].
-  virtual void setVehicleVelocityFeedForward(const Eigen::Matrix<double, 6, 1>& body_twist) = 0;
-  virtual TaskReport taskReport(std::string_view task) const = 0;
+  virtual CommandOutcome setTaskTarget(TaskId task, const Eigen::Isometry3d& target) = 0;
+  /// Feed-forward body twist of a vehicle velocity task.
+  virtual CommandOutcome setVelocityFeedForward(TaskId task, const BodyTwist& body_twist) = 0;
+  virtual TaskTracking taskTracking(TaskId task) const = 0;
+};
 
-  // --- controllers ---
-  /// Starts and stops controllers atomically; false (and `why`) if refused.
-  virtual bool switchControllers(const std::vector<std::string>& start,
-                                 const std::vector<std::string>& stop, std::string& why) = 0;
-  /// Starts a named predefined trajectory on an arm's trajectory controller.
-  virtual bool startTrajectory(std::string_view arm, std::string_view trajectory,
-                               std::string& why) = 0;
-  virtual Progress trajectoryProgress(std::string_view arm) const = 0;
+/// The manipulators' joint controllers and their predefined trajectories.
+class ArmsInterface {
+ public:
+  virtual ~ArmsInterface() = default;
+  virtual std::optional<ControllerId> findController(std::string_view name) const = 0;
+  /// Stops `stop` and starts `start` atomically; refused as a whole.
+  virtual CommandOutcome switchControllers(const std::vector<ControllerId>& start,
+                                           const std::vector<ControllerId>& stop) = 0;
+  virtual std::optional<ArmId> findArm(std::string_view name) const = 0;
+  /// The trajectory called `name` of `arm`, or nullopt.
+  virtual std::optional<TrajectoryId> findTrajectory(ArmId arm, std::string_view name) const = 0;
+  /// Starts `trajectory` on the arm's trajectory controller.
+  virtual CommandOutcome startTrajectory(ArmId arm, TrajectoryId trajectory) = 0;
+  virtual Progress trajectoryProgress(ArmId arm) const = 0;
   /// Stops the trajectory (the arm holds where it is).
-  virtual void cancelTrajectory(std::string_view arm) = 0;
+  virtual CommandOutcome cancelTrajectory(ArmId arm) = 0;
+};
 
-  // --- magnet piston ---
-  virtual void commandPiston(double position) = 0;  ///< [m]
-  virtual double pistonPosition() const = 0;        ///< [m]
-  virtual double pistonRetracted() const = 0;       ///< [m] lower limit
-  virtual double pistonExtended() const = 0;        ///< [m] upper limit
-
-  // --- vehicle ---
+/// The vehicle's control modes and navigation state.
+class VehicleInterface {
+ public:
+  virtual ~VehicleInterface() = default;
   /// Which body DOFs are velocity-controlled; the others are in thrust mode
   /// (zero wrench plus the reaction feed-forward).
   virtual void setVelocityControlledDofs(const std::array<bool, 6>& dofs) = 0;
@@ -86,26 +120,52 @@ class Robot {
   /// Filtered time derivative of the surge velocity [m/s^2], computed at the
   /// control rate (the docking contact detector of Fig. 16).
   virtual double surgeAcceleration() const = 0;
+};
 
-  // --- contact force ---
+/// The probe's force sensor and the compliant touch (adaptive admittance).
+class ForceInterface {
+ public:
+  virtual ~ForceInterface() = default;
+  /// Zeroes the force sensor at the next reading.
   virtual void tareForceSensor() = 0;
   /// Resets the admittance, makes `target` the compliant pose task's
   /// desired pose and swaps the probe pose task for the compliant one.
-  virtual void beginContact(const Eigen::Isometry3d& target, double desired_force) = 0;
+  virtual CommandOutcome beginContact(const Eigen::Isometry3d& target, double desired_force) = 0;
   virtual ContactReport contactReport() const = 0;
   /// Ends the touch: the probe pose task holds the current tip pose.
-  virtual void endContact() = 0;
+  virtual CommandOutcome endContact() = 0;
   /// Share of the probe reaction the thrusters cancel, in [0, 1].
-  virtual void setFeedForwardFactor(double factor) = 0;
+  virtual CommandOutcome setFeedForwardFactor(double factor) = 0;
+};
 
-  // --- localization ---
+/// The ECA's magnet piston.
+class MagnetInterface {
+ public:
+  virtual ~MagnetInterface() = default;
+  virtual CommandOutcome commandPiston(double position) = 0;  ///< [m]
+  virtual double pistonPosition() const = 0;                  ///< [m]
+  virtual double pistonRetracted() const = 0;                 ///< [m] lower limit
+  virtual double pistonExtended() const = 0;                  ///< [m] upper limit
+};
+
+/// The structure's localization from camera observations.
+class LocalizationInterface {
+ public:
+  virtual ~LocalizationInterface() = default;
+  /// Forgets previous observations and starts collecting new ones.
   virtual void startLocalization() = 0;
   virtual Progress localizationProgress() = 0;
   /// Valid once localizationProgress() returned kSucceeded or kFailed.
   virtual const StructureFix& structureFix() const = 0;
+};
 
-  // --- mission bookkeeping (progress display, summary, telemetry) ---
+/// The mission's records for the progress display, summary and telemetry;
+/// implemented by the mission loop, not by the robot.
+class MissionBookkeeping {
+ public:
+  virtual ~MissionBookkeeping() = default;
   virtual void reportPhase(std::string_view phase) = 0;
+  /// `index`: 1 for the first probe point popped, 2 for the next, ...
   virtual void reportProbePoint(int index) = 0;
 };
 

@@ -13,22 +13,24 @@ using bt::Status;
 
 class GoToPose final : public TimedAction {
  public:
-  GoToPose(const bt::NodeConfig& config, Robot& robot) : TimedAction(config), robot_(robot) {}
+  GoToPose(const bt::NodeConfig& config, TaskInterface& tasks)
+      : TimedAction(config), tasks_(tasks), task_(resolveTask(config, tasks)) {}
 
  private:
   Status onStart() override {
-    const auto* task = getInput<std::string>("task");
     const auto* target = getInput<Eigen::Isometry3d>("target");
     const auto* offset = getInput<Eigen::Vector3d>("offset");
-    if (task == nullptr || target == nullptr || offset == nullptr || !startClock()) {
+    if (target == nullptr || offset == nullptr || !startClock()) {
       return Status::Failure;
     }
-    if (!robot_.hasTask(*task)) {
-      return fail("unknown task '" + *task + "'");
+    if (const CommandOutcome set =
+            tasks_.setTaskTarget(task_, *target * Eigen::Translation3d(*offset));
+        !set) {
+      return fail("target refused: " + set.reason);
     }
-    task_ = *task;
-    robot_.setTaskTarget(task_, *target * Eigen::Translation3d(*offset));
-    robot_.setTaskEnabled(task_, true);
+    if (const CommandOutcome enabled = tasks_.setTaskEnabled(task_, true); !enabled) {
+      return fail("enabling the task refused: " + enabled.reason);
+    }
     return Status::Running;
   }
 
@@ -38,7 +40,7 @@ class GoToPose final : public TimedAction {
     if (position_tolerance == nullptr || orientation_tolerance == nullptr) {
       return Status::Failure;
     }
-    const TaskReport report = robot_.taskReport(task_);
+    const TaskTracking report = tasks_.taskTracking(task_);
     if (report.position_error <= *position_tolerance &&
         report.orientation_error <= *orientation_tolerance) {
       return Status::Success;
@@ -46,14 +48,14 @@ class GoToPose final : public TimedAction {
     return timedOut() ? Status::Failure : Status::Running;
   }
 
-  Robot& robot_;
-  std::string task_;
+  TaskInterface& tasks_;
+  const TaskId task_;
 };
 
 class GoToCompliantPose final : public TimedAction {
  public:
-  GoToCompliantPose(const bt::NodeConfig& config, Robot& robot)
-      : TimedAction(config), robot_(robot) {}
+  GoToCompliantPose(const bt::NodeConfig& config, ForceInterface& force)
+      : TimedAction(config), force_(force) {}
 
  private:
   Status onStart() override {
@@ -62,7 +64,9 @@ class GoToCompliantPose final : public TimedAction {
     if (target == nullptr || force == nullptr || !startClock()) {
       return Status::Failure;
     }
-    robot_.beginContact(*target, *force);
+    if (const CommandOutcome begun = force_.beginContact(*target, *force); !begun) {
+      return fail("touch refused: " + begun.reason);
+    }
     settled_since_ = -1.0;
     return Status::Running;
   }
@@ -74,7 +78,7 @@ class GoToCompliantPose final : public TimedAction {
     if (force_tolerance == nullptr || position_tolerance == nullptr || settle_time == nullptr) {
       return finish(Status::Failure);
     }
-    const ContactReport contact = robot_.contactReport();
+    const ContactReport contact = force_.contactReport();
     const bool within = contact.active &&
                         std::abs(contact.force - contact.desired_force) <= *force_tolerance &&
                         contact.position_error <= *position_tolerance;
@@ -90,91 +94,103 @@ class GoToCompliantPose final : public TimedAction {
     return timedOut() ? finish(Status::Failure) : Status::Running;
   }
 
-  void onHalted() override { robot_.endContact(); }
+  void onHalted() override {
+    if (const CommandOutcome ended = force_.endContact(); !ended) {
+      reportError("ending the touch refused: " + ended.reason);
+    }
+  }
 
   Status finish(Status result) {
-    robot_.endContact();
+    if (const CommandOutcome ended = force_.endContact(); !ended) {
+      return fail("ending the touch refused: " + ended.reason);
+    }
     return result;
   }
 
-  Robot& robot_;
+  ForceInterface& force_;
   double settled_since_ = -1.0;
 };
 
 class SwitchTasks final : public bt::ActionNode {
  public:
-  SwitchTasks(const bt::NodeConfig& config, Robot& robot) : ActionNode(config), robot_(robot) {}
+  SwitchTasks(const bt::NodeConfig& config, TaskInterface& tasks)
+      : ActionNode(config),
+        tasks_(tasks),
+        enable_(resolveTasks(config, tasks, "enable")),
+        disable_(resolveTasks(config, tasks, "disable")) {}
 
  private:
+  static std::vector<TaskId> resolveTasks(const bt::NodeConfig& config, const TaskInterface& tasks,
+                                          const std::string& port) {
+    return resolveNames(config, port, "task",
+                        [&](const std::string& name) { return tasks.findTask(name); });
+  }
+
   Status onStart() override {
-    const auto* enable = getInput<std::string>("enable");
-    const auto* disable = getInput<std::string>("disable");
-    if (enable == nullptr || disable == nullptr) {
-      return Status::Failure;
-    }
-    const auto to_enable = splitNames(*enable);
-    const auto to_disable = splitNames(*disable);
-    // Check every name first so that a typo changes nothing.
-    for (const auto* list : {&to_enable, &to_disable}) {
-      for (const auto& task : *list) {
-        if (!robot_.hasTask(task)) {
-          return fail("unknown task '" + task + "'");
-        }
+    for (const TaskId task : disable_) {
+      if (const CommandOutcome done = tasks_.setTaskEnabled(task, false); !done) {
+        return fail("disabling a task refused: " + done.reason);
       }
     }
-    for (const auto& task : to_disable) {
-      robot_.setTaskEnabled(task, false);
-    }
-    for (const auto& task : to_enable) {
-      robot_.setTaskEnabled(task, true);
+    for (const TaskId task : enable_) {
+      if (const CommandOutcome done = tasks_.setTaskEnabled(task, true); !done) {
+        return fail("enabling a task refused: " + done.reason);
+      }
     }
     return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  TaskInterface& tasks_;
+  const std::vector<TaskId> enable_;
+  const std::vector<TaskId> disable_;
 };
 
 class SetVehicleVelocity final : public bt::ActionNode {
  public:
-  SetVehicleVelocity(const bt::NodeConfig& config, Robot& robot)
-      : ActionNode(config), robot_(robot) {}
+  SetVehicleVelocity(const bt::NodeConfig& config, TaskInterface& tasks)
+      : ActionNode(config), tasks_(tasks), task_(resolveTask(config, tasks)) {}
 
  private:
   Status onStart() override {
     const auto* twist = getInput<Eigen::VectorXd>("twist");
-    const auto* task = getInput<std::string>("task");
-    if (twist == nullptr || task == nullptr) {
+    if (twist == nullptr) {
       return Status::Failure;
     }
     if (twist->size() != 6) {
       return fail("twist must have 6 components [vx vy vz wx wy wz]");
     }
-    if (!robot_.hasTask(*task)) {
-      return fail("unknown task '" + *task + "'");
+    if (const CommandOutcome set = tasks_.setVelocityFeedForward(task_, *twist); !set) {
+      return fail("feed-forward refused: " + set.reason);
     }
-    robot_.setVehicleVelocityFeedForward(*twist);
-    robot_.setTaskEnabled(*task, twist->cwiseAbs().maxCoeff() > 0.0);
+    if (const CommandOutcome enabled =
+            tasks_.setTaskEnabled(task_, twist->cwiseAbs().maxCoeff() > 0.0);
+        !enabled) {
+      return fail("switching the velocity task refused: " + enabled.reason);
+    }
     return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  TaskInterface& tasks_;
+  const TaskId task_;
 };
 
 }  // namespace
 
-void registerTaskNodes(bt::NodeFactory& factory, Robot& robot) {
+void registerTaskNodes(bt::NodeFactory& factory) {
   markBoundedByTimeout(factory.registerAction(
       "GoToPose",
-      {inputPort<std::string>("task", "task-priority task to drive"),
+      {inputPort<std::string>("task", "task-priority task to drive").literalOnly(),
        inputPort<Eigen::Isometry3d>("target", "pose in NED"),
        inputPort<Eigen::Vector3d>("offset", "goal offset in the target's frame [m]")
            .withDefault(Eigen::Vector3d(Eigen::Vector3d::Zero())),
        inputPort<double>("position_tolerance", "[m]").withDefault(0.05),
        inputPort<double>("orientation_tolerance", "[rad]").withDefault(0.1),
        inputPort<double>("timeout", "[s]").withDefault(60.0)},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<GoToPose>(c, robot); }));
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<GoToPose>(c, c.bound<TaskInterface>());
+      }));
   markBoundedByTimeout(factory.registerAction(
       "GoToCompliantPose",
       {inputPort<Eigen::Isometry3d>("target", "probe-tip pose on the surface, NED"),
@@ -183,20 +199,29 @@ void registerTaskNodes(bt::NodeFactory& factory, Robot& robot) {
        inputPort<double>("position_tolerance", "[m]").withDefault(0.03),
        inputPort<double>("settle_time", "both within tolerance this long [s]").withDefault(1.0),
        inputPort<double>("timeout", "[s]").withDefault(40.0)},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<GoToCompliantPose>(c, robot); }));
-  markInstantaneous(factory.registerAction(
-      "SwitchTasks",
-      {inputPort<std::string>("enable", "comma-separated task names").withDefault(std::string()),
-       inputPort<std::string>("disable", "comma-separated task names").withDefault(std::string())},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<SwitchTasks>(c, robot); }));
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<GoToCompliantPose>(c, c.bound<ForceInterface>());
+      }));
+  markInstantaneous(
+      factory.registerAction("SwitchTasks",
+                             {inputPort<std::string>("enable", "comma-separated task names")
+                                  .withDefault(std::string())
+                                  .literalOnly(),
+                              inputPort<std::string>("disable", "comma-separated task names")
+                                  .withDefault(std::string())
+                                  .literalOnly()},
+                             [](const bt::NodeConfig& c) {
+                               return std::make_unique<SwitchTasks>(c, c.bound<TaskInterface>());
+                             }));
   markInstantaneous(factory.registerAction(
       "SetVehicleVelocity",
       {inputPort<Eigen::VectorXd>("twist", "body twist feed-forward [m/s, rad/s]")
            .withDefault(Eigen::VectorXd(Eigen::VectorXd::Zero(6))),
        inputPort<std::string>("task", "the vehicle velocity task")
-           .withDefault(std::string("auv_velocity"))},
-      [&robot](const bt::NodeConfig& c) {
-        return std::make_unique<SetVehicleVelocity>(c, robot);
+           .withDefault(std::string("auv_velocity"))
+           .literalOnly()},
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<SetVehicleVelocity>(c, c.bound<TaskInterface>());
       }));
 }
 

@@ -14,8 +14,8 @@ using bt::Status;
 
 class SetVehicleControlMode final : public bt::ActionNode {
  public:
-  SetVehicleControlMode(const bt::NodeConfig& config, Robot& robot)
-      : ActionNode(config), robot_(robot) {}
+  SetVehicleControlMode(const bt::NodeConfig& config, VehicleInterface& vehicle)
+      : ActionNode(config), vehicle_(vehicle) {}
 
  private:
   Status onStart() override {
@@ -33,34 +33,35 @@ class SetVehicleControlMode final : public bt::ActionNode {
       }
       dofs[it->second] = true;
     }
-    robot_.setVelocityControlledDofs(dofs);
+    vehicle_.setVelocityControlledDofs(dofs);
     return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  VehicleInterface& vehicle_;
 };
 
 class RecordVehiclePose final : public bt::ActionNode {
  public:
-  RecordVehiclePose(const bt::NodeConfig& config, Robot& robot)
-      : ActionNode(config), robot_(robot) {}
+  RecordVehiclePose(const bt::NodeConfig& config, VehicleInterface& vehicle)
+      : ActionNode(config), vehicle_(vehicle) {}
 
  private:
   Status onStart() override {
-    return setOutput("pose", robot_.vehiclePose()) ? Status::Success
-                                                   : fail("output 'pose' is not bound");
+    return setOutput("pose", vehicle_.vehiclePose()) ? Status::Success
+                                                     : fail("output 'pose' is not bound");
   }
   Status onRunning() override { return Status::Success; }
 
-  Robot& robot_;
+  VehicleInterface& vehicle_;
 };
 
 /// Attached means the vehicle has not drifted from where it docked: the
 /// magnet is the only thing holding it while surge, sway and yaw are free.
 class IsAttached final : public bt::ConditionNode {
  public:
-  IsAttached(const bt::NodeConfig& config, Robot& robot) : ConditionNode(config), robot_(robot) {}
+  IsAttached(const bt::NodeConfig& config, VehicleInterface& vehicle)
+      : ConditionNode(config), vehicle_(vehicle) {}
 
  private:
   Status check() override {
@@ -69,35 +70,35 @@ class IsAttached final : public bt::ConditionNode {
     if (docked == nullptr || max_drift == nullptr) {
       return Status::Failure;
     }
-    const double drift = (robot_.vehiclePose().translation() - docked->translation()).norm();
+    const double drift = (vehicle_.vehiclePose().translation() - docked->translation()).norm();
     return drift <= *max_drift ? Status::Success : Status::Failure;
   }
 
-  Robot& robot_;
+  VehicleInterface& vehicle_;
 };
 
 /// Pushes backwards with the vehicle velocity task; a held magnet keeps the
 /// vehicle in place (section VIII: the attachment test).
 class TestAttachment final : public TimedAction {
  public:
-  TestAttachment(const bt::NodeConfig& config, Robot& robot) : TimedAction(config), robot_(robot) {}
+  TestAttachment(const bt::NodeConfig& config, VehicleInterface& vehicle, TaskInterface& tasks)
+      : TimedAction(config), vehicle_(vehicle), tasks_(tasks), task_(resolveTask(config, tasks)) {}
 
  private:
   Status onStart() override {
     const auto* surge = getInput<double>("surge_velocity");
-    const auto* task = getInput<std::string>("task");
-    if (surge == nullptr || task == nullptr || !startClock("duration")) {
+    if (surge == nullptr || !startClock("duration")) {
       return Status::Failure;
     }
-    if (!robot_.hasTask(*task)) {
-      return fail("unknown task '" + *task + "'");
-    }
-    task_ = *task;
-    start_ = robot_.vehiclePose().translation();
-    Eigen::Matrix<double, 6, 1> twist = Eigen::Matrix<double, 6, 1>::Zero();
+    start_ = vehicle_.vehiclePose().translation();
+    BodyTwist twist = BodyTwist::Zero();
     twist[0] = *surge;
-    robot_.setVehicleVelocityFeedForward(twist);
-    robot_.setTaskEnabled(task_, true);
+    if (const CommandOutcome set = tasks_.setVelocityFeedForward(task_, twist); !set) {
+      return fail("push refused: " + set.reason);
+    }
+    if (const CommandOutcome enabled = tasks_.setTaskEnabled(task_, true); !enabled) {
+      return fail("enabling the velocity task refused: " + enabled.reason);
+    }
     return Status::Running;
   }
 
@@ -106,45 +107,61 @@ class TestAttachment final : public TimedAction {
     if (max_drift == nullptr) {
       return finish(Status::Failure);
     }
-    if ((robot_.vehiclePose().translation() - start_).norm() > *max_drift) {
+    if ((vehicle_.vehiclePose().translation() - start_).norm() > *max_drift) {
       return finish(Status::Failure);
     }
     return timedOut() ? finish(Status::Success) : Status::Running;
   }
 
-  void onHalted() override { finish(Status::Idle); }
-
-  Status finish(Status result) {
-    robot_.setVehicleVelocityFeedForward(Eigen::Matrix<double, 6, 1>::Zero());
-    robot_.setTaskEnabled(task_, false);
-    return result;
+  void onHalted() override {
+    if (const std::string why = stopPushing(); !why.empty()) {
+      reportError(why);
+    }
   }
 
-  Robot& robot_;
-  std::string task_;
+  Status finish(Status result) {
+    const std::string why = stopPushing();
+    return why.empty() ? result : fail(why);
+  }
+
+  /// Ends the push; empty, or why the robot refused.
+  std::string stopPushing() {
+    if (const CommandOutcome set = tasks_.setVelocityFeedForward(task_, BodyTwist::Zero()); !set) {
+      return "ending the push refused: " + set.reason;
+    }
+    if (const CommandOutcome disabled = tasks_.setTaskEnabled(task_, false); !disabled) {
+      return "disabling the velocity task refused: " + disabled.reason;
+    }
+    return {};
+  }
+
+  VehicleInterface& vehicle_;
+  TaskInterface& tasks_;
+  const TaskId task_;
   Eigen::Vector3d start_ = Eigen::Vector3d::Zero();
 };
 
 /// Rises to `depth` below the surface holding the current horizontal position and heading.
 class Surface final : public TimedAction {
  public:
-  Surface(const bt::NodeConfig& config, Robot& robot) : TimedAction(config), robot_(robot) {}
+  Surface(const bt::NodeConfig& config, VehicleInterface& vehicle, TaskInterface& tasks)
+      : TimedAction(config), vehicle_(vehicle), tasks_(tasks), task_(resolveTask(config, tasks)) {}
 
  private:
   Status onStart() override {
     const auto* depth = getInput<double>("depth");
-    const auto* task = getInput<std::string>("task");
-    if (depth == nullptr || task == nullptr || !startClock()) {
+    if (depth == nullptr || !startClock()) {
       return Status::Failure;
     }
-    if (!robot_.hasTask(*task)) {
-      return fail("unknown task '" + *task + "'");
-    }
     depth_ = *depth;
-    Eigen::Isometry3d target = robot_.vehiclePose();
+    Eigen::Isometry3d target = vehicle_.vehiclePose();
     target.translation().z() = depth_;
-    robot_.setTaskTarget(*task, target);
-    robot_.setTaskEnabled(*task, true);
+    if (const CommandOutcome set = tasks_.setTaskTarget(task_, target); !set) {
+      return fail("surface target refused: " + set.reason);
+    }
+    if (const CommandOutcome enabled = tasks_.setTaskEnabled(task_, true); !enabled) {
+      return fail("enabling the position task refused: " + enabled.reason);
+    }
     return Status::Running;
   }
 
@@ -153,33 +170,39 @@ class Surface final : public TimedAction {
     if (tolerance == nullptr) {
       return Status::Failure;
     }
-    if (robot_.vehiclePose().translation().z() <= depth_ + *tolerance) {
+    if (vehicle_.vehiclePose().translation().z() <= depth_ + *tolerance) {
       return Status::Success;
     }
     return timedOut() ? Status::Failure : Status::Running;
   }
 
-  Robot& robot_;
+  VehicleInterface& vehicle_;
+  TaskInterface& tasks_;
+  const TaskId task_;
   double depth_ = 0.0;
 };
 
 }  // namespace
 
-void registerVehicleNodes(bt::NodeFactory& factory, Robot& robot) {
+void registerVehicleNodes(bt::NodeFactory& factory) {
   markInstantaneous(factory.registerAction(
       "SetVehicleControlMode",
       {inputPort<std::string>("velocity_dofs", "velocity-controlled DOFs, e.g. \"heave\"")},
-      [&robot](const bt::NodeConfig& c) {
-        return std::make_unique<SetVehicleControlMode>(c, robot);
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<SetVehicleControlMode>(c, c.bound<VehicleInterface>());
       }));
   markInstantaneous(factory.registerAction(
       "RecordVehiclePose", {outputPort<Eigen::Isometry3d>("pose", "the vehicle pose now")},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<RecordVehiclePose>(c, robot); }));
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<RecordVehiclePose>(c, c.bound<VehicleInterface>());
+      }));
   factory.registerCondition(
       "IsAttached",
       {inputPort<Eigen::Isometry3d>("docked_pose", "vehicle pose recorded at docking"),
        inputPort<double>("max_drift", "[m]").withDefault(0.1)},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<IsAttached>(c, robot); });
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<IsAttached>(c, c.bound<VehicleInterface>());
+      });
   markBoundedByTimeout(
       factory.registerAction(
           "TestAttachment",
@@ -187,8 +210,12 @@ void registerVehicleNodes(bt::NodeFactory& factory, Robot& robot) {
            inputPort<double>("duration", "push duration [s]").withDefault(3.0),
            inputPort<double>("max_drift", "[m]").withDefault(0.05),
            inputPort<std::string>("task", "the vehicle velocity task")
-               .withDefault(std::string("auv_velocity"))},
-          [&robot](const bt::NodeConfig& c) { return std::make_unique<TestAttachment>(c, robot); }),
+               .withDefault(std::string("auv_velocity"))
+               .literalOnly()},
+          [](const bt::NodeConfig& c) {
+            return std::make_unique<TestAttachment>(c, c.bound<VehicleInterface>(),
+                                                    c.bound<TaskInterface>());
+          }),
       "duration");
   markBoundedByTimeout(factory.registerAction(
       "Surface",
@@ -196,8 +223,11 @@ void registerVehicleNodes(bt::NodeFactory& factory, Robot& robot) {
        inputPort<double>("tolerance", "[m]").withDefault(0.3),
        inputPort<double>("timeout", "[s]").withDefault(120.0),
        inputPort<std::string>("task", "the vehicle position task")
-           .withDefault(std::string("auv_position"))},
-      [&robot](const bt::NodeConfig& c) { return std::make_unique<Surface>(c, robot); }));
+           .withDefault(std::string("auv_position"))
+           .literalOnly()},
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<Surface>(c, c.bound<VehicleInterface>(), c.bound<TaskInterface>());
+      }));
 }
 
 }  // namespace uvms::mission

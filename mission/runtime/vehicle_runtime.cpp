@@ -1,6 +1,8 @@
 #include "mission/runtime/vehicle_runtime.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "libuvms/control/joint_position_controller.hpp"
 #include "libuvms/force/force_config.hpp"
@@ -11,6 +13,13 @@ namespace {
 
 constexpr const char* kCompliantTask = "bravo_ee_compliant_pose";
 constexpr const char* kProbeTask = "bravo_ee_pose";
+// ArmId indexes this; "<arm>_trajectory" and "<arm>_velocity" are its controllers.
+constexpr std::array<const char*, 2> kArms = {"eca", "bravo"};
+
+CommandOutcome outcome(CommandResult result) {
+  return result == CommandResult::kOk ? CommandOutcome::accepted()
+                                      : CommandOutcome::refused(toString(result));
+}
 
 bool allFinite(const drivers::NavigationSample& nav) {
   return nav.position.allFinite() && nav.orientation.coeffs().allFinite() &&
@@ -59,6 +68,10 @@ VehicleRuntime::VehicleRuntime(const RuntimeConfig& config, const VehicleDevices
   controllers_.loadControllers(config.controllers);
   for (auto& [name, trajectory] : loadTrajectories(config.trajectories, model_)) {
     trajectories_.emplace(name, std::move(trajectory));
+  }
+  controller_names_ = controllers_.controllerNames();
+  for (const auto& entry : trajectories_) {
+    trajectory_table_.push_back(&entry.second);
   }
   velocity_controllers_[0] = &controllers_.get<JointGroupVelocityController>("eca_velocity");
   velocity_controllers_[1] = &controllers_.get<JointGroupVelocityController>("bravo_velocity");
@@ -227,46 +240,40 @@ void VehicleRuntime::stop() noexcept {
   }
 }
 
-bool VehicleRuntime::hasTask(std::string_view task) const {
-  return hierarchy_.find(task) >= 0;
+std::optional<TaskId> VehicleRuntime::findTask(std::string_view name) const {
+  const int priority = hierarchy_.find(name);
+  return priority < 0 ? std::nullopt : std::optional<TaskId>(TaskId{priority});
 }
 
-void VehicleRuntime::setTaskEnabled(std::string_view task, bool enabled) {
-  solver_.setEnabled(task, enabled);
+CommandOutcome VehicleRuntime::setTaskEnabled(TaskId task, bool enabled) {
+  return outcome(solver_.setEnabled(taskName(task), enabled));
 }
 
-void VehicleRuntime::setTaskTarget(std::string_view task, const Eigen::Isometry3d& target) {
-  solver_.setSetpoint(task, target);
+CommandOutcome VehicleRuntime::setTaskTarget(TaskId task, const Eigen::Isometry3d& target) {
+  return outcome(solver_.setSetpoint(taskName(task), target));
 }
 
-void VehicleRuntime::setVehicleVelocityFeedForward(const Eigen::Matrix<double, 6, 1>& twist) {
+CommandOutcome VehicleRuntime::setVelocityFeedForward(TaskId task, const BodyTwist& twist) {
   velocity_feedforward_ = twist;
-  const int priority = hierarchy_.find("auv_velocity");
-  if (priority < 0) {
-    return;
-  }
   // The velocity task's rows are its controlled DOFs (surge, sway, heave, yaw).
-  const int rows = hierarchy_.task(priority).dimension();
+  const int rows = hierarchy_.task(task.index).dimension();
   Eigen::VectorXd feedforward(rows);
   const int dofs[] = {kSurge, kSway, kHeave, kYaw};
   for (int r = 0; r < rows && r < 4; ++r) {
     feedforward[r] = twist[dofs[r]];
   }
-  solver_.setFeedForward("auv_velocity", feedforward);
+  // A vehicle_velocity task's setpoint is its feed-forward (it refuses
+  // setFeedForward: vehicle_velocity_task.hpp).
+  return outcome(solver_.setSetpoint(taskName(task), feedforward));
 }
 
-mission::TaskReport VehicleRuntime::taskReport(std::string_view task) const {
-  mission::TaskReport out;
-  const int priority = hierarchy_.find(task);
-  const uvms::TaskReport* report = solver_.report(task);
-  if (priority < 0 || report == nullptr) {
-    return out;
-  }
-  out.known = true;
-  out.enabled = report->enabled;
-  out.within_tolerance = report->within_tolerance;
-  const Task& definition = hierarchy_.task(priority);
-  const auto& e = report->error;
+TaskTracking VehicleRuntime::taskTracking(TaskId task) const {
+  TaskTracking out;
+  const uvms::TaskReport& report = solver_.report(task.index);
+  out.enabled = report.enabled;
+  out.within_tolerance = report.within_tolerance;
+  const Task& definition = hierarchy_.task(task.index);
+  const auto& e = report.error;
   switch (definition.type()) {
     case TaskType::kPose:
       out.position_error = e.head(3).norm();
@@ -276,54 +283,78 @@ mission::TaskReport VehicleRuntime::taskReport(std::string_view task) const {
       out.orientation_error = std::abs(e[0]);
       break;
     default:
-      out.position_error = report->error_norm;
+      out.position_error = report.error_norm;
       break;
   }
   return out;
 }
 
-bool VehicleRuntime::switchControllers(const std::vector<std::string>& start,
-                                       const std::vector<std::string>& stop, std::string& why) {
-  const auto result = controllers_.switchControllers(start, stop, state_.time);
-  why = result.error;
-  return result.ok;
-}
-
-const JointTrajectoryController* VehicleRuntime::trajectoryController(std::string_view arm) const {
-  return dynamic_cast<const JointTrajectoryController*>(
-      controllers_.find(std::string(arm) + "_trajectory"));
-}
-
-bool VehicleRuntime::startTrajectory(std::string_view arm, std::string_view trajectory,
-                                     std::string& why) {
-  const auto it = trajectories_.find(trajectory);
-  if (it == trajectories_.end()) {
-    why = "no trajectory '" + std::string(trajectory) + "'";
-    return false;
+std::optional<ControllerId> VehicleRuntime::findController(std::string_view name) const {
+  const auto it = std::find(controller_names_.begin(), controller_names_.end(), name);
+  if (it == controller_names_.end()) {
+    return std::nullopt;
   }
-  const std::string controller = std::string(arm) + "_trajectory";
-  const std::string velocity = std::string(arm) + "_velocity";
+  return ControllerId{static_cast<int>(it - controller_names_.begin())};
+}
+
+CommandOutcome VehicleRuntime::switchControllers(const std::vector<ControllerId>& start,
+                                                 const std::vector<ControllerId>& stop) {
+  const auto names = [this](const std::vector<ControllerId>& ids) {
+    std::vector<std::string> out;
+    for (const ControllerId id : ids) {
+      out.push_back(controller_names_[static_cast<std::size_t>(id.index)]);
+    }
+    return out;
+  };
+  const auto result = controllers_.switchControllers(names(start), names(stop), state_.time);
+  return result ? CommandOutcome::accepted() : CommandOutcome::refused(result.error);
+}
+
+std::optional<ArmId> VehicleRuntime::findArm(std::string_view name) const {
+  for (std::size_t i = 0; i < kArms.size(); ++i) {
+    if (name == kArms[i]) {
+      return ArmId{static_cast<int>(i)};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<TrajectoryId> VehicleRuntime::findTrajectory(ArmId, std::string_view name) const {
+  const auto it = trajectories_.find(name);
+  if (it == trajectories_.end()) {
+    return std::nullopt;
+  }
+  return TrajectoryId{static_cast<int>(std::distance(trajectories_.begin(), it))};
+}
+
+const JointTrajectoryController* VehicleRuntime::trajectoryController(ArmId arm) const {
+  return dynamic_cast<const JointTrajectoryController*>(
+      controllers_.find(std::string(kArms[static_cast<std::size_t>(arm.index)]) + "_trajectory"));
+}
+
+CommandOutcome VehicleRuntime::startTrajectory(ArmId arm, TrajectoryId trajectory) {
+  const std::string name = kArms[static_cast<std::size_t>(arm.index)];
+  const std::string controller = name + "_trajectory";
+  const std::string velocity = name + "_velocity";
   if (controllers_.find(controller) == nullptr) {
-    why = "no controller '" + controller + "'";
-    return false;
+    return CommandOutcome::refused("no controller '" + controller + "'");
   }
   if (!controllers_.isRunning(controller)) {
     const auto result = controllers_.switchControllers({controller}, {velocity}, state_.time);
     if (!result) {
-      why = result.error;
-      return false;
+      return CommandOutcome::refused(result.error);
     }
   }
   auto& follower = controllers_.get<JointTrajectoryController>(controller);
-  const FollowResult result = follower.follow(it->second, state_.time);
+  const FollowResult result =
+      follower.follow(*trajectory_table_[static_cast<std::size_t>(trajectory.index)], state_.time);
   if (result != FollowResult::kAccepted) {
-    why = toString(result);
-    return false;
+    return CommandOutcome::refused(toString(result));
   }
-  return true;
+  return CommandOutcome::accepted();
 }
 
-Progress VehicleRuntime::trajectoryProgress(std::string_view arm) const {
+Progress VehicleRuntime::trajectoryProgress(ArmId arm) const {
   const JointTrajectoryController* follower = trajectoryController(arm);
   if (follower == nullptr) {
     return Progress::kFailed;
@@ -338,15 +369,21 @@ Progress VehicleRuntime::trajectoryProgress(std::string_view arm) const {
   }
 }
 
-void VehicleRuntime::cancelTrajectory(std::string_view arm) {
-  if (controllers_.find(std::string(arm) + "_trajectory") != nullptr) {
-    controllers_.get<JointTrajectoryController>(std::string(arm) + "_trajectory")
-        .cancel(state_.time);
+CommandOutcome VehicleRuntime::cancelTrajectory(ArmId arm) {
+  const std::string controller =
+      std::string(kArms[static_cast<std::size_t>(arm.index)]) + "_trajectory";
+  if (controllers_.find(controller) == nullptr) {
+    return CommandOutcome::refused("no controller '" + controller + "'");
   }
+  controllers_.get<JointTrajectoryController>(controller).cancel(state_.time);
+  return CommandOutcome::accepted();
 }
 
-void VehicleRuntime::commandPiston(double position) {
-  controllers_.get<JointPositionController>("eca_piston_position").setSetpoint(position);
+CommandOutcome VehicleRuntime::commandPiston(double position) {
+  if (!controllers_.get<JointPositionController>("eca_piston_position").setSetpoint(position)) {
+    return CommandOutcome::refused("piston setpoint not finite or outside the joint's limits");
+  }
+  return CommandOutcome::accepted();
 }
 
 double VehicleRuntime::pistonPosition() const {
@@ -370,7 +407,7 @@ void VehicleRuntime::tareForceSensor() {
   devices_.ft.requestTare();
 }
 
-void VehicleRuntime::beginContact(const Eigen::Isometry3d& target, double desired_force) {
+CommandOutcome VehicleRuntime::beginContact(const Eigen::Isometry3d& target, double desired_force) {
   // The admittance's desired frame sits behind the surface along the probe
   // axis (tool z), so that free motion always ends in contact.
   touch_target_ = target * Eigen::Translation3d(0.0, 0.0, config_.touch_depth);
@@ -378,10 +415,15 @@ void VehicleRuntime::beginContact(const Eigen::Isometry3d& target, double desire
   Wrench desired = Wrench::Zero();
   desired[2] = desired_force;
   contact_.startTouch(desired);
-  solver_.setSetpoint(kCompliantTask, target);
-  solver_.setEnabled(kProbeTask, false);
-  solver_.setEnabled(kCompliantTask, true);
   touching_ = true;
+  for (const CommandResult result :
+       {solver_.setSetpoint(kCompliantTask, target), solver_.setEnabled(kProbeTask, false),
+        solver_.setEnabled(kCompliantTask, true)}) {
+    if (result != CommandResult::kOk) {
+      return outcome(result);
+    }
+  }
+  return CommandOutcome::accepted();
 }
 
 ContactReport VehicleRuntime::contactReport() const {
@@ -401,15 +443,24 @@ ContactReport VehicleRuntime::contactReport() const {
   return report;
 }
 
-void VehicleRuntime::endContact() {
+CommandOutcome VehicleRuntime::endContact() {
   touching_ = false;
-  solver_.setSetpoint(kProbeTask, data_.oMf[model_.roleFrame("probe_tip")]);
-  solver_.setEnabled(kCompliantTask, false);
-  solver_.setEnabled(kProbeTask, true);
+  for (const CommandResult result :
+       {solver_.setSetpoint(kProbeTask, data_.oMf[model_.roleFrame("probe_tip")]),
+        solver_.setEnabled(kCompliantTask, false), solver_.setEnabled(kProbeTask, true)}) {
+    if (result != CommandResult::kOk) {
+      return outcome(result);
+    }
+  }
+  return CommandOutcome::accepted();
 }
 
-void VehicleRuntime::setFeedForwardFactor(double factor) {
+CommandOutcome VehicleRuntime::setFeedForwardFactor(double factor) {
+  if (!(factor >= 0.0 && factor <= 1.0)) {
+    return CommandOutcome::refused("feed-forward factor outside [0, 1]");
+  }
   contact_.setCompensationFactor(factor);
+  return CommandOutcome::accepted();
 }
 
 void VehicleRuntime::startLocalization() {

@@ -3,16 +3,17 @@
 // The vehicle's control stack wired together, as DESIGN.md section 4 draws
 // it: devices -> kinematics -> admittance -> task priority -> controllers ->
 // vehicle control -> allocation -> devices, once per control tick; and the
-// Robot interface through which the mission's behaviour tree steers it
-// between ticks.
+// robot interfaces (mission/nodes/robot.hpp) through which the mission's
+// behaviour tree steers it between ticks.
 //
 // controlTick() is the real-time part: noexcept and allocation-free once the
-// runtime is started (tests/mission/runtime proves it). Robot calls come
+// runtime is started (tests/mission/runtime proves it). Interface calls come
 // from the tree's tick and may allocate (controller switches, names).
 
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <Eigen/Geometry>
@@ -66,8 +67,16 @@ struct TickState {
   bool touching = false;            ///< a compliant touch is active
 };
 
-/// The control stack plus the Robot interface for the mission.
-class VehicleRuntime final : public Robot {
+/// The control stack plus the robot interfaces for the mission. It also
+/// keeps the mission's bookkeeping (phase, probe point) until the mission
+/// loop takes it over.
+class VehicleRuntime final : public TaskInterface,
+                             public ArmsInterface,
+                             public VehicleInterface,
+                             public ForceInterface,
+                             public MagnetInterface,
+                             public LocalizationInterface,
+                             public MissionBookkeeping {
  public:
   /// Loads every configuration file named by `config` (throws ConfigError /
   /// ModelError naming the file). `devices` and `localizer` must outlive it.
@@ -93,33 +102,41 @@ class VehicleRuntime final : public Robot {
   const ContactForceController& contactForce() const noexcept { return contact_; }
   double controlPeriod() const noexcept { return dt_; }
 
-  // Robot
-  bool hasTask(std::string_view task) const override;
-  void setTaskEnabled(std::string_view task, bool enabled) override;
-  void setTaskTarget(std::string_view task, const Eigen::Isometry3d& target) override;
-  void setVehicleVelocityFeedForward(const Eigen::Matrix<double, 6, 1>& body_twist) override;
-  mission::TaskReport taskReport(std::string_view task) const override;
-  bool switchControllers(const std::vector<std::string>& start,
-                         const std::vector<std::string>& stop, std::string& why) override;
-  bool startTrajectory(std::string_view arm, std::string_view trajectory,
-                       std::string& why) override;
-  Progress trajectoryProgress(std::string_view arm) const override;
-  void cancelTrajectory(std::string_view arm) override;
-  void commandPiston(double position) override;
+  // TaskInterface
+  std::optional<TaskId> findTask(std::string_view name) const override;
+  CommandOutcome setTaskEnabled(TaskId task, bool enabled) override;
+  CommandOutcome setTaskTarget(TaskId task, const Eigen::Isometry3d& target) override;
+  CommandOutcome setVelocityFeedForward(TaskId task, const BodyTwist& body_twist) override;
+  TaskTracking taskTracking(TaskId task) const override;
+  // ArmsInterface
+  std::optional<ControllerId> findController(std::string_view name) const override;
+  CommandOutcome switchControllers(const std::vector<ControllerId>& start,
+                                   const std::vector<ControllerId>& stop) override;
+  std::optional<ArmId> findArm(std::string_view name) const override;
+  std::optional<TrajectoryId> findTrajectory(ArmId arm, std::string_view name) const override;
+  CommandOutcome startTrajectory(ArmId arm, TrajectoryId trajectory) override;
+  Progress trajectoryProgress(ArmId arm) const override;
+  CommandOutcome cancelTrajectory(ArmId arm) override;
+  // MagnetInterface
+  CommandOutcome commandPiston(double position) override;
   double pistonPosition() const override;
   double pistonRetracted() const override;
   double pistonExtended() const override;
+  // VehicleInterface
   void setVelocityControlledDofs(const std::array<bool, 6>& dofs) override;
   Eigen::Isometry3d vehiclePose() const override { return state_.vehicle_pose; }
   double surgeAcceleration() const override { return state_.surge_acceleration; }
+  // ForceInterface
   void tareForceSensor() override;
-  void beginContact(const Eigen::Isometry3d& target, double desired_force) override;
+  CommandOutcome beginContact(const Eigen::Isometry3d& target, double desired_force) override;
   ContactReport contactReport() const override;
-  void endContact() override;
-  void setFeedForwardFactor(double factor) override;
+  CommandOutcome endContact() override;
+  CommandOutcome setFeedForwardFactor(double factor) override;
+  // LocalizationInterface
   void startLocalization() override;
   Progress localizationProgress() override;
   const StructureFix& structureFix() const override { return fix_; }
+  // MissionBookkeeping
   void reportPhase(std::string_view phase) override;
   void reportProbePoint(int index) override;
 
@@ -130,7 +147,8 @@ class VehicleRuntime final : public Robot {
   void readDevices(double now) noexcept;
   void writeCommands() noexcept;
   void holdCommands() noexcept;
-  const JointTrajectoryController* trajectoryController(std::string_view arm) const;
+  const std::string& taskName(TaskId task) const { return hierarchy_.task(task.index).name(); }
+  const JointTrajectoryController* trajectoryController(ArmId arm) const;
 
   RuntimeConfig config_;
   VehicleDevices devices_;
@@ -144,6 +162,9 @@ class VehicleRuntime final : public Robot {
   HardwareInterface hardware_;
   ControllerManager controllers_;
   std::map<std::string, JointTrajectory, std::less<>> trajectories_;
+  // Handle tables: ControllerId, ArmId and TrajectoryId index these.
+  std::vector<std::string> controller_names_;
+  std::vector<const JointTrajectory*> trajectory_table_;
   std::array<JointGroupVelocityController*, 2> velocity_controllers_{};  // eca, bravo
   ContactForceController contact_;
   VehicleController vehicle_controller_;

@@ -11,9 +11,9 @@
 #include "mission/bt/check.hpp"
 #include "mission/bt/recorder.hpp"
 #include "mission/bt/replay.hpp"
+#include "mission/bt/tree.hpp"
 #include "mission/nodes/mission_nodes.hpp"
 #include "tests/mission/bt/random_trees.hpp"
-#include "tests/mission/nodes/fake_robot.hpp"
 
 namespace uvms::bt {
 namespace {
@@ -37,9 +37,8 @@ TEST(MissionReplay, RandomRunsOfTheMissionTreesReplayIdentically) {
   if (files.empty()) {
     GTEST_SKIP() << "no mission/trees/*.yaml";
   }
-  mission::testing::FakeRobot robot;
   NodeFactory factory;
-  mission::registerMissionNodes(factory, robot);
+  mission::registerMissionNodes(factory);
   std::mt19937 rng(4242);
   // Same node types and ports, random results: no robot is driven.
   const NodeFactory random = factory.withLeavesCreatedBy([&rng](const NodeConfig& config) {

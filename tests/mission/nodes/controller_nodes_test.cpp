@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "tests/mission/nodes/fake_robot.hpp"
@@ -19,10 +20,17 @@ TEST(SwitchControllers, PassesBothListsAtOnce) {
 }
 
 TEST(SwitchControllers, RefusedSwitchFails) {
-  Harness h(singleNodeTree("{type: SwitchControllers, ports: {start: a}}"));
-  h.robot.refuse_switch = true;
+  Harness h(singleNodeTree("{type: SwitchControllers, ports: {start: bravo_trajectory}}"));
+  h.robot.refuse = "conflicting claims";
   EXPECT_EQ(h.tick(), Status::Failure);
   EXPECT_EQ(h.tree->runtimeErrors(), 1U);
+  EXPECT_TRUE(h.robot.started.empty());
+}
+
+TEST(SwitchControllers, AnUnknownControllerFailsTheLoad) {
+  EXPECT_THAT(testing::loadError(singleNodeTree(
+                  "{type: SwitchControllers, ports: {start: \"eca_velocity, nope\"}}")),
+              ::testing::HasSubstr("port 'start': no controller 'nope'"));
 }
 
 TEST(FollowManipulatorTrajectory, RunsUntilTheControllerFinishes) {
@@ -51,10 +59,21 @@ TEST(FollowManipulatorTrajectory, TimeoutCancelsTheTrajectory) {
   EXPECT_EQ(h.robot.cancelled, (std::vector<std::string>{"eca"}));
 }
 
-TEST(FollowManipulatorTrajectory, UnknownTrajectoryFailsAtOnce) {
-  Harness h(singleNodeTree(
-      "{type: FollowManipulatorTrajectory, ports: {arm: eca, trajectory: unknown}}"));
+TEST(FollowManipulatorTrajectory, UnknownArmOrTrajectoryFailsTheLoad) {
+  EXPECT_THAT(testing::loadError(singleNodeTree(
+                  "{type: FollowManipulatorTrajectory, ports: {arm: eca, trajectory: unknown}}")),
+              ::testing::HasSubstr("port 'trajectory': no trajectory of this arm 'unknown'"));
+  EXPECT_THAT(testing::loadError(singleNodeTree(
+                  "{type: FollowManipulatorTrajectory, ports: {arm: ecca, trajectory: fold}}")),
+              ::testing::HasSubstr("port 'arm': no arm 'ecca'"));
+}
+
+TEST(FollowManipulatorTrajectory, ARefusedTrajectoryFailsAtOnce) {
+  Harness h(
+      singleNodeTree("{type: FollowManipulatorTrajectory, ports: {arm: eca, trajectory: fold}}"));
+  h.robot.refuse = "goal rejected";
   EXPECT_EQ(h.tick(), Status::Failure);
+  EXPECT_EQ(h.tree->runtimeErrors(), 1U);
 }
 
 }  // namespace

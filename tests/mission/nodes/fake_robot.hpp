@@ -1,11 +1,12 @@
 #pragma once
 
-// A scripted Robot for the mission-node tests: records what the nodes asked
-// for and answers with whatever the test sets.
+// A scripted robot for the mission-node tests: implements every robot
+// interface and the mission bookkeeping, records what the nodes asked for
+// and answers with whatever the test sets.
 
+#include <algorithm>
 #include <map>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -16,18 +17,32 @@
 
 namespace uvms::mission::testing {
 
-class FakeRobot final : public Robot {
+class FakeRobot final : public TaskInterface,
+                        public ArmsInterface,
+                        public VehicleInterface,
+                        public ForceInterface,
+                        public MagnetInterface,
+                        public LocalizationInterface,
+                        public MissionBookkeeping {
  public:
-  std::set<std::string, std::less<>> tasks = {"auv_position",  "auv_heading",
-                                              "auv_velocity",  "eca_ee_pose",
-                                              "bravo_ee_pose", "bravo_ee_compliant_pose"};
+  /// Non-empty: every command that can be refused is, with this reason.
+  std::string refuse;
+
+  std::vector<std::string> tasks = {"auv_position", "auv_heading",   "auv_velocity",
+                                    "eca_ee_pose",  "bravo_ee_pose", "bravo_ee_compliant_pose"};
   std::map<std::string, bool, std::less<>> enabled;
   std::map<std::string, Eigen::Isometry3d, std::less<>> targets;
-  std::map<std::string, TaskReport, std::less<>> reports;
-  Eigen::Matrix<double, 6, 1> velocity_feed_forward = Eigen::Matrix<double, 6, 1>::Zero();
+  std::map<std::string, TaskTracking, std::less<>> reports;
+  std::map<std::string, BodyTwist, std::less<>> velocity_feed_forward;
 
+  std::vector<std::string> controllers = {"eca_velocity", "bravo_velocity", "eca_trajectory",
+                                          "bravo_trajectory", "eca_piston_position"};
   std::vector<std::string> started, stopped;
-  bool refuse_switch = false;
+  std::vector<std::string> arms = {"eca", "bravo"};
+  std::vector<std::string> trajectory_names = {"unfold",   "fold",         "eca_unfold",
+                                               "eca_fold", "bravo_unfold", "bravo_fold"};
+  /// Per arm: the last trajectory started, and its progress.
+  std::map<std::string, std::string, std::less<>> following;
   std::map<std::string, Progress, std::less<>> trajectories;
   /// What a trajectory reports right after startTrajectory().
   Progress trajectory_on_start = Progress::kRunning;
@@ -53,69 +68,131 @@ class FakeRobot final : public Robot {
   std::vector<std::string> phases;
   std::vector<int> probe_points;
 
-  bool hasTask(std::string_view task) const override { return tasks.count(task) != 0; }
-  void setTaskEnabled(std::string_view task, bool on) override { enabled[std::string(task)] = on; }
-  void setTaskTarget(std::string_view task, const Eigen::Isometry3d& target) override {
-    targets[std::string(task)] = target;
+  // TaskInterface
+  std::optional<TaskId> findTask(std::string_view name) const override {
+    return find<TaskId>(tasks, name);
   }
-  void setVehicleVelocityFeedForward(const Eigen::Matrix<double, 6, 1>& twist) override {
-    velocity_feed_forward = twist;
+  CommandOutcome setTaskEnabled(TaskId task, bool on) override {
+    return command([&] { enabled[tasks.at(index(task))] = on; });
   }
-  TaskReport taskReport(std::string_view task) const override {
-    const auto it = reports.find(task);
-    return it == reports.end() ? TaskReport{} : it->second;
+  CommandOutcome setTaskTarget(TaskId task, const Eigen::Isometry3d& target) override {
+    return command([&] { targets[tasks.at(index(task))] = target; });
   }
-  bool switchControllers(const std::vector<std::string>& start,
-                         const std::vector<std::string>& stop, std::string& why) override {
-    if (refuse_switch) {
-      why = "conflicting claims";
-      return false;
-    }
-    started.insert(started.end(), start.begin(), start.end());
-    stopped.insert(stopped.end(), stop.begin(), stop.end());
-    return true;
+  CommandOutcome setVelocityFeedForward(TaskId task, const BodyTwist& twist) override {
+    return command([&] { velocity_feed_forward[tasks.at(index(task))] = twist; });
   }
-  bool startTrajectory(std::string_view arm, std::string_view trajectory,
-                       std::string& why) override {
-    if (trajectory == "unknown") {
-      why = "no such trajectory";
-      return false;
-    }
-    trajectories[std::string(arm)] = trajectory_on_start;
-    return true;
+  TaskTracking taskTracking(TaskId task) const override {
+    const auto it = reports.find(tasks.at(index(task)));
+    return it == reports.end() ? TaskTracking{} : it->second;
   }
-  Progress trajectoryProgress(std::string_view arm) const override {
-    return trajectories.at(std::string(arm));
+
+  // ArmsInterface
+  std::optional<ControllerId> findController(std::string_view name) const override {
+    return find<ControllerId>(controllers, name);
   }
-  void cancelTrajectory(std::string_view arm) override { cancelled.emplace_back(arm); }
-  void commandPiston(double position) override { piston_command = position; }
+  CommandOutcome switchControllers(const std::vector<ControllerId>& start,
+                                   const std::vector<ControllerId>& stop) override {
+    return command([&] {
+      for (const ControllerId id : start) {
+        started.push_back(controllers.at(index(id)));
+      }
+      for (const ControllerId id : stop) {
+        stopped.push_back(controllers.at(index(id)));
+      }
+    });
+  }
+  std::optional<ArmId> findArm(std::string_view name) const override {
+    return find<ArmId>(arms, name);
+  }
+  std::optional<TrajectoryId> findTrajectory(ArmId, std::string_view name) const override {
+    return find<TrajectoryId>(trajectory_names, name);
+  }
+  CommandOutcome startTrajectory(ArmId arm, TrajectoryId trajectory) override {
+    return command([&] {
+      following[arms.at(index(arm))] = trajectory_names.at(index(trajectory));
+      trajectories[arms.at(index(arm))] = trajectory_on_start;
+    });
+  }
+  Progress trajectoryProgress(ArmId arm) const override {
+    return trajectories.at(arms.at(index(arm)));
+  }
+  CommandOutcome cancelTrajectory(ArmId arm) override {
+    return command([&] { cancelled.push_back(arms.at(index(arm))); });
+  }
+
+  // MagnetInterface
+  CommandOutcome commandPiston(double position) override {
+    return command([&] { piston_command = position; });
+  }
   double pistonPosition() const override { return piston; }
   double pistonRetracted() const override { return 0.0; }
   double pistonExtended() const override { return 0.08; }
+
+  // VehicleInterface
   void setVelocityControlledDofs(const std::array<bool, 6>& dofs) override { velocity_dofs = dofs; }
   Eigen::Isometry3d vehiclePose() const override { return vehicle; }
   double surgeAcceleration() const override { return surge_acceleration; }
+
+  // ForceInterface
   void tareForceSensor() override { ++tares; }
-  void beginContact(const Eigen::Isometry3d& target, double desired_force) override {
-    ++contacts_begun;
-    contact_target = target;
-    contact.active = true;
-    contact.desired_force = desired_force;
+  CommandOutcome beginContact(const Eigen::Isometry3d& target, double desired_force) override {
+    return command([&] {
+      ++contacts_begun;
+      contact_target = target;
+      contact.active = true;
+      contact.desired_force = desired_force;
+    });
   }
   ContactReport contactReport() const override { return contact; }
-  void endContact() override {
-    ++contacts_ended;
-    contact.active = false;
+  CommandOutcome endContact() override {
+    return command([&] {
+      ++contacts_ended;
+      contact.active = false;
+    });
   }
-  void setFeedForwardFactor(double factor) override { feed_forward_factor = factor; }
+  CommandOutcome setFeedForwardFactor(double factor) override {
+    return command([&] { feed_forward_factor = factor; });
+  }
+
+  // LocalizationInterface
   void startLocalization() override {
     ++localizations;
     localization = localization_on_start;
   }
   Progress localizationProgress() override { return localization; }
   const StructureFix& structureFix() const override { return fix; }
+
+  // MissionBookkeeping
   void reportPhase(std::string_view phase) override { phases.emplace_back(phase); }
   void reportProbePoint(int index) override { probe_points.push_back(index); }
+
+  /// Bindings that give every mission node this robot.
+  bt::Bindings bindings() {
+    return missionBindings({*this, *this, *this, *this, *this, *this, *this});
+  }
+
+ private:
+  template <typename Id>
+  static std::optional<Id> find(const std::vector<std::string>& names, std::string_view name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    if (it == names.end()) {
+      return std::nullopt;
+    }
+    return Id{static_cast<int>(it - names.begin())};
+  }
+  template <typename Id>
+  static std::size_t index(Id id) {
+    return static_cast<std::size_t>(id.index);
+  }
+  /// Runs `apply` unless the test refuses commands.
+  template <typename Apply>
+  CommandOutcome command(const Apply& apply) {
+    if (!refuse.empty()) {
+      return CommandOutcome::refused(refuse);
+    }
+    apply();
+    return CommandOutcome::accepted();
+  }
 };
 
 /// A tree built from YAML text with the mission nodes bound to a FakeRobot,
@@ -127,8 +204,8 @@ struct Harness {
   std::unique_ptr<bt::Tree> tree;
 
   explicit Harness(const std::string& yaml) {
-    registerMissionNodes(factory, robot);
-    tree = bt::buildTree(bt::parseDocument(yaml, "test.yaml"), factory, clock);
+    registerMissionNodes(factory);
+    tree = bt::buildTree(bt::parseDocument(yaml, "test.yaml"), factory, clock, robot.bindings());
   }
   bt::Status tick() {
     clock.advance(0.1);
@@ -140,6 +217,17 @@ struct Harness {
 inline std::string singleNodeTree(const std::string& node, const std::string& ports = "") {
   return "trees:\n  T:\n" + (ports.empty() ? std::string() : "    ports: " + ports + "\n") +
          "    root: " + node + "\n";
+}
+
+/// The TreeError message of building `yaml` with the mission nodes on a
+/// FakeRobot; empty when it builds.
+inline std::string loadError(const std::string& yaml) {
+  try {
+    Harness harness(yaml);
+  } catch (const bt::TreeError& e) {
+    return e.what();
+  }
+  return {};
 }
 
 }  // namespace uvms::mission::testing

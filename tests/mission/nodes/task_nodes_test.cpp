@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "tests/mission/nodes/fake_robot.hpp"
@@ -14,7 +15,7 @@ const char* kTargetPose = "{position: [1, 2, 3], orientation: [1, 0, 0, 0]}";
 TEST(GoToPose, SetsTheOffsetTargetAndSucceedsWithinTolerance) {
   Harness h(singleNodeTree(std::string("{type: GoToPose, ports: {task: eca_ee_pose, target: ") +
                            kTargetPose + ", offset: [0, 0, -0.5], position_tolerance: 0.05}}"));
-  h.robot.reports["eca_ee_pose"] = {true, true, 0.4, 0.0, false};
+  h.robot.reports["eca_ee_pose"] = {true, 0.4, 0.0, false};
   EXPECT_EQ(h.tick(), Status::Running);
   EXPECT_TRUE(h.robot.enabled["eca_ee_pose"]);
   // Identity orientation: the offset is along NED z.
@@ -37,7 +38,7 @@ TEST(GoToPose, OffsetIsExpressedInTheTargetFrame) {
 TEST(GoToPose, OrientationErrorAlsoCounts) {
   Harness h(singleNodeTree(std::string("{type: GoToPose, ports: {task: eca_ee_pose, target: ") +
                            kTargetPose + ", orientation_tolerance: 0.1}}"));
-  h.robot.reports["eca_ee_pose"] = {true, true, 0.0, 0.2, false};
+  h.robot.reports["eca_ee_pose"] = {true, 0.0, 0.2, false};
   h.tick();
   EXPECT_EQ(h.tick(), Status::Running);
   h.robot.reports["eca_ee_pose"].orientation_error = 0.05;
@@ -47,7 +48,7 @@ TEST(GoToPose, OrientationErrorAlsoCounts) {
 TEST(GoToPose, FailsAtItsTimeout) {
   Harness h(singleNodeTree(std::string("{type: GoToPose, ports: {task: eca_ee_pose, target: ") +
                            kTargetPose + ", timeout: 0.35}}"));
-  h.robot.reports["eca_ee_pose"] = {true, true, 1.0, 0.0, false};
+  h.robot.reports["eca_ee_pose"] = {true, 1.0, 0.0, false};
   EXPECT_EQ(h.tick(), Status::Running);  // t = 0.1, started
   EXPECT_EQ(h.tick(), Status::Running);  // 0.1 s elapsed
   EXPECT_EQ(h.tick(), Status::Running);  // 0.2
@@ -55,11 +56,29 @@ TEST(GoToPose, FailsAtItsTimeout) {
   EXPECT_EQ(h.tick(), Status::Failure);  // 0.4 > 0.35
 }
 
-TEST(GoToPose, UnknownTaskFails) {
-  Harness h(singleNodeTree(std::string("{type: GoToPose, ports: {task: nope, target: ") +
+// The task is resolved when the tree is built: a name the robot lacks is a
+// load error naming the file, the node and the port.
+TEST(GoToPose, AnUnknownTaskFailsTheLoad) {
+  const std::string error = testing::loadError(singleNodeTree(
+      std::string("{type: GoToPose, ports: {task: nope, target: ") + kTargetPose + "}}"));
+  EXPECT_THAT(error, ::testing::HasSubstr("test.yaml:3:"));
+  EXPECT_THAT(error, ::testing::HasSubstr("GoToPose"));
+  EXPECT_THAT(error, ::testing::HasSubstr("port 'task': no task 'nope'"));
+}
+
+TEST(GoToPose, ATaskNameMustBeALiteral) {
+  const std::string error = testing::loadError(singleNodeTree(
+      std::string("{type: GoToPose, ports: {task: \"{name}\", target: ") + kTargetPose + "}}",
+      "{name: {type: string, default: auv_position}}"));
+  EXPECT_THAT(error, ::testing::HasSubstr("port 'task' takes a literal"));
+}
+
+TEST(GoToPose, ARefusedTargetFailsWithTheReason) {
+  Harness h(singleNodeTree(std::string("{type: GoToPose, ports: {task: eca_ee_pose, target: ") +
                            kTargetPose + "}}"));
+  h.robot.refuse = "not a rotation";
   EXPECT_EQ(h.tick(), Status::Failure);
-  EXPECT_TRUE(h.robot.enabled.empty());
+  EXPECT_EQ(h.tree->runtimeErrors(), 1U);
 }
 
 TEST(GoToCompliantPose, SucceedsAfterSettlingAndEndsTheTouch) {
@@ -123,16 +142,16 @@ TEST(SwitchTasks, EnablesAndDisablesByName) {
   EXPECT_FALSE(h.robot.enabled.at("auv_position"));
 }
 
-TEST(SwitchTasks, AnUnknownNameChangesNothing) {
-  Harness h(singleNodeTree("{type: SwitchTasks, ports: {enable: \"auv_position, typo\"}}"));
-  EXPECT_EQ(h.tick(), Status::Failure);
-  EXPECT_TRUE(h.robot.enabled.empty());
+TEST(SwitchTasks, AnUnknownNameFailsTheLoad) {
+  EXPECT_THAT(testing::loadError(
+                  singleNodeTree("{type: SwitchTasks, ports: {enable: \"auv_position, typo\"}}")),
+              ::testing::HasSubstr("port 'enable': no task 'typo'"));
 }
 
 TEST(SetVehicleVelocity, SetsTheFeedForwardAndEnablesTheTask) {
   Harness h(singleNodeTree("{type: SetVehicleVelocity, ports: {twist: [-0.1, 0, 0, 0, 0, 0]}}"));
   EXPECT_EQ(h.tick(), Status::Success);
-  EXPECT_DOUBLE_EQ(h.robot.velocity_feed_forward[0], -0.1);
+  EXPECT_DOUBLE_EQ(h.robot.velocity_feed_forward.at("auv_velocity")[0], -0.1);
   EXPECT_TRUE(h.robot.enabled.at("auv_velocity"));
 }
 

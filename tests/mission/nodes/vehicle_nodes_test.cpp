@@ -48,12 +48,12 @@ TEST(TestAttachment, AHeldVehicleSucceedsAndTheFeedForwardIsCleared) {
   Harness h(
       singleNodeTree("{type: TestAttachment, ports: {surge_velocity: -0.2, duration: 0.25}}"));
   EXPECT_EQ(h.tick(), Status::Running);
-  EXPECT_DOUBLE_EQ(h.robot.velocity_feed_forward[0], -0.2);
+  EXPECT_DOUBLE_EQ(h.robot.velocity_feed_forward.at("auv_velocity")[0], -0.2);
   EXPECT_TRUE(h.robot.enabled.at("auv_velocity"));
   EXPECT_EQ(h.tick(), Status::Running);
   EXPECT_EQ(h.tick(), Status::Running);
   EXPECT_EQ(h.tick(), Status::Success);
-  EXPECT_DOUBLE_EQ(h.robot.velocity_feed_forward[0], 0.0);
+  EXPECT_DOUBLE_EQ(h.robot.velocity_feed_forward.at("auv_velocity")[0], 0.0);
   EXPECT_FALSE(h.robot.enabled.at("auv_velocity"));
 }
 

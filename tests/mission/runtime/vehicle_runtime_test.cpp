@@ -105,13 +105,15 @@ struct Fixture : ::testing::Test {
     navigation.sample_.position << 10.0, 5.0, 8.0;
     runtime.start(0.0);
   }
+  TaskId task(std::string_view name) const { return runtime.findTask(name).value(); }
+  TaskTracking tracking(std::string_view name) const { return runtime.taskTracking(task(name)); }
 };
 
 TEST_F(Fixture, ControlTickAllocatesNothing) {
   for (int i = 1; i <= 10; ++i) {
     runtime.controlTick(0.01 * i);
   }
-  runtime.setTaskEnabled("bravo_ee_pose", true);
+  ASSERT_TRUE(runtime.setTaskEnabled(task("bravo_ee_pose"), true).ok);
   testing::AllocationCounter counter;
   for (int i = 11; i <= 1000; ++i) {
     navigation.sample_.linear_velocity.x() = 0.01 * std::sin(0.1 * i);
@@ -125,8 +127,7 @@ TEST_F(Fixture, HoldsStationWhereItStarted) {
   runtime.controlTick(0.01);
   // At the start pose every vehicle task is satisfied: no vehicle motion asked.
   EXPECT_LT(runtime.state().zeta.head<6>().norm(), 1e-9);
-  EXPECT_TRUE(runtime.taskReport("auv_position").known);
-  EXPECT_LT(runtime.taskReport("auv_position").position_error, 1e-9);
+  EXPECT_LT(tracking("auv_position").position_error, 1e-9);
 }
 
 TEST_F(Fixture, ADisplacedVehicleIsDrivenBack) {
@@ -134,7 +135,7 @@ TEST_F(Fixture, ADisplacedVehicleIsDrivenBack) {
   runtime.controlTick(0.01);
   // Surge (body x = north at zero yaw) must be commanded backwards.
   EXPECT_LT(runtime.state().zeta[kSurge], -0.01);
-  EXPECT_NEAR(runtime.taskReport("auv_position").position_error, 1.0, 1e-9);
+  EXPECT_NEAR(tracking("auv_position").position_error, 1.0, 1e-9);
 }
 
 TEST_F(Fixture, NonFiniteNavigationStopsAllMotion) {
@@ -168,15 +169,15 @@ TEST_F(Fixture, AFaultedDeviceStopsAllMotion) {
 
 TEST_F(Fixture, ContactSwapsTheProbeTasks) {
   runtime.controlTick(0.01);
-  runtime.beginContact(Eigen::Isometry3d::Identity(), 20.0);
+  ASSERT_TRUE(runtime.beginContact(Eigen::Isometry3d::Identity(), 20.0).ok);
   runtime.controlTick(0.02);
   EXPECT_DOUBLE_EQ(runtime.state().desired_force, 20.0);
-  EXPECT_TRUE(runtime.taskReport("bravo_ee_compliant_pose").enabled);
-  EXPECT_FALSE(runtime.taskReport("bravo_ee_pose").enabled);
+  EXPECT_TRUE(tracking("bravo_ee_compliant_pose").enabled);
+  EXPECT_FALSE(tracking("bravo_ee_pose").enabled);
   EXPECT_TRUE(runtime.contactReport().active);
-  runtime.endContact();
-  EXPECT_FALSE(runtime.taskReport("bravo_ee_compliant_pose").enabled);
-  EXPECT_TRUE(runtime.taskReport("bravo_ee_pose").enabled);
+  ASSERT_TRUE(runtime.endContact().ok);
+  EXPECT_FALSE(tracking("bravo_ee_compliant_pose").enabled);
+  EXPECT_TRUE(tracking("bravo_ee_pose").enabled);
 }
 
 // The touch's position error is measured across the probe axis: a target
@@ -185,25 +186,40 @@ TEST_F(Fixture, ContactSwapsTheProbeTasks) {
 TEST_F(Fixture, ContactPositionErrorIgnoresTheProbeAxis) {
   runtime.controlTick(0.01);
   const Eigen::Isometry3d tip = runtime.data().oMf[runtime.model().roleFrame("probe_tip")];
-  runtime.beginContact(tip * Eigen::Translation3d(0.0, 0.0, 0.05), 20.0);
+  ASSERT_TRUE(runtime.beginContact(tip * Eigen::Translation3d(0.0, 0.0, 0.05), 20.0).ok);
   EXPECT_LT(runtime.contactReport().position_error, 1e-9);
-  runtime.beginContact(tip * Eigen::Translation3d(0.04, 0.0, 0.05), 20.0);
+  ASSERT_TRUE(runtime.beginContact(tip * Eigen::Translation3d(0.04, 0.0, 0.05), 20.0).ok);
   EXPECT_NEAR(runtime.contactReport().position_error, 0.04, 1e-9);
   EXPECT_DOUBLE_EQ(runtime.contactReport().settled_time, 0.0);
 }
 
 TEST_F(Fixture, PistonCommandsGoToThePistonDevice) {
-  runtime.commandPiston(runtime.pistonExtended());
+  ASSERT_TRUE(runtime.commandPiston(runtime.pistonExtended()).ok);
   runtime.controlTick(0.01);
   EXPECT_DOUBLE_EQ(piston.position_command, 0.08);
 }
 
-TEST_F(Fixture, UnknownTasksAndTrajectoriesAreReported) {
-  EXPECT_FALSE(runtime.hasTask("nope"));
-  EXPECT_FALSE(runtime.taskReport("nope").known);
-  std::string why;
-  EXPECT_FALSE(runtime.startTrajectory("bravo", "nope", why));
-  EXPECT_NE(why.find("nope"), std::string::npos);
+TEST_F(Fixture, UnknownNamesResolveToNothing) {
+  EXPECT_FALSE(runtime.findTask("nope").has_value());
+  EXPECT_FALSE(runtime.findController("nope").has_value());
+  EXPECT_FALSE(runtime.findArm("nope").has_value());
+  const std::optional<ArmId> bravo_arm = runtime.findArm("bravo");
+  ASSERT_TRUE(bravo_arm.has_value());
+  EXPECT_FALSE(runtime.findTrajectory(*bravo_arm, "nope").has_value());
+}
+
+// The velocity task takes the feed-forward as its setpoint (it refuses
+// setFeedForward), so the attachment test's push is accepted.
+TEST_F(Fixture, VehicleVelocityFeedForwardIsAccepted) {
+  BodyTwist twist = BodyTwist::Zero();
+  twist[kSurge] = -0.03;
+  const CommandOutcome set = runtime.setVelocityFeedForward(task("auv_velocity"), twist);
+  EXPECT_TRUE(set.ok) << set.reason;
+}
+
+TEST_F(Fixture, AFeedForwardFactorOutsideTheUnitIntervalIsRefused) {
+  EXPECT_FALSE(runtime.setFeedForwardFactor(1.5).ok);
+  EXPECT_TRUE(runtime.setFeedForwardFactor(0.5).ok);
 }
 
 TEST_F(Fixture, TareReachesSensorAndProcessing) {

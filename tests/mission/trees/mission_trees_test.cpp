@@ -28,8 +28,8 @@ TEST(MissionTrees, TheSurveyBuildsWithTheMissionNodes) {
   testing::FakeRobot robot;
   ManualClock clock;
   bt::NodeFactory factory;
-  registerMissionNodes(factory, robot);
-  const auto tree = bt::loadTree(kTree, factory, clock);
+  registerMissionNodes(factory);
+  const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
   EXPECT_EQ(tree->id(), "CpSurvey");
   EXPECT_GT(tree->nodes().size(), 60U);
 }
@@ -38,8 +38,8 @@ TEST(MissionTrees, ALocalizationFailureRunsTheAbortAndFails) {
   testing::FakeRobot robot;
   ManualClock clock;
   bt::NodeFactory factory;
-  registerMissionNodes(factory, robot);
-  const auto tree = bt::loadTree(kTree, factory, clock);
+  registerMissionNodes(factory);
+  const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
   robot.localization_on_start = Progress::kFailed;
   robot.fix.failure = "no markers";
   robot.trajectory_on_start = Progress::kSucceeded;
