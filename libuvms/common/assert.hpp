@@ -21,8 +21,9 @@ namespace uvms::detail {
 }  // namespace uvms::detail
 
 #if !defined(NDEBUG) || defined(UVMS_ENABLE_ASSERTS)
-#define UVMS_ASSERT(condition) \
-  ((condition) ? static_cast<void>(0) : ::uvms::detail::assertionFailed(#condition, __FILE__, __LINE__))
+#define UVMS_ASSERT(condition)        \
+  ((condition) ? static_cast<void>(0) \
+               : ::uvms::detail::assertionFailed(#condition, __FILE__, __LINE__))
 #else
 #define UVMS_ASSERT(condition) static_cast<void>(sizeof(condition))
 #endif

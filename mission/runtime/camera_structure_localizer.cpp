@@ -68,7 +68,8 @@ Progress CameraStructureLocalizer::poll(double now, StructureFix& fix) {
   }
   const double elapsed = now - start_time_;
   const CollectionConfig& collection = config_.collection;
-  if (elapsed >= collection.min_duration && collector_.map().trustedCount() >= collection.min_trusted_markers) {
+  if (elapsed >= collection.min_duration &&
+      collector_.map().trustedCount() >= collection.min_trusted_markers) {
     ++fits_attempted_;
     fit_ = fitCylinder(collector_.map().estimates(), config_.cylinder);
     if (fit_.ok()) {

@@ -5,7 +5,8 @@
 namespace uvms::mission {
 
 ContactStage::ContactStage(const Model& model, const ForceConfig& config, double touch_depth)
-    : controller_(model, config), tip_frame_(model.roleFrame("probe_tip")),
+    : controller_(model, config),
+      tip_frame_(model.roleFrame("probe_tip")),
       touch_depth_(touch_depth) {}
 
 void ContactStage::beginTouch(const Eigen::Isometry3d& target, double desired_force) noexcept {

@@ -24,9 +24,9 @@ struct ContactInput {
 /// What the contact stage produces.
 struct ContactOutput {
   const ContactForceOutput* detail = nullptr;  ///< the whole libuvms/force output
-  double force = 0.0;          ///< [N] along the probe axis, pressing > 0
-  double desired_force = 0.0;  ///< [N] of the current (or last) touch
-  bool touching = false;       ///< a compliant touch is active
+  double force = 0.0;                          ///< [N] along the probe axis, pressing > 0
+  double desired_force = 0.0;                  ///< [N] of the current (or last) touch
+  bool touching = false;                       ///< a compliant touch is active
   /// [s] the force has been inside the admittance's band at every tick of
   /// the touch (0 after a tick outside it).
   double settled_time = 0.0;

@@ -35,11 +35,11 @@ void ControlPipeline::start(double now) {
   bridge_.start(now);
   read(now);
   if (state_.status != TickStatus::kOk) {
-    throw std::runtime_error(std::string("cannot start: ") + toString(state_.status) +
-                             (state_.faulted_device == nullptr
-                                  ? std::string()
-                                  : std::string(" (") + state_.faulted_device + ": " +
-                                        state_.fault_reason + ")"));
+    throw std::runtime_error(
+        std::string("cannot start: ") + toString(state_.status) +
+        (state_.faulted_device == nullptr
+             ? std::string()
+             : std::string(" (") + state_.faulted_device + ": " + state_.fault_reason + ")"));
   }
   joint_control_.start(state_.sensed, now);
   TaskPrioritySolver& solver = task_priority_.solver();

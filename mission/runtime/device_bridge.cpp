@@ -54,14 +54,14 @@ DeviceBridge::DeviceBridge(const Model& model, const VehicleDevices& devices)
       const int joint = model.findJoint(name);
       const int q = joint < 0 ? -1 : model.joints[static_cast<std::size_t>(joint)].q_index;
       if (q < 0) {
-        throw std::invalid_argument("device '" + std::string(device->name()) +
-                                    "' drives joint '" + name +
+        throw std::invalid_argument("device '" + std::string(device->name()) + "' drives joint '" +
+                                    name +
                                     "', which the model has not (or not as a movable joint)");
       }
       const char*& owner = driven_by[static_cast<std::size_t>(q)];
       if (owner != nullptr) {
-        throw std::invalid_argument("joint '" + name + "' is driven by both '" + owner +
-                                    "' and '" + device->name() + "'");
+        throw std::invalid_argument("joint '" + name + "' is driven by both '" + owner + "' and '" +
+                                    device->name() + "'");
       }
       owner = device->name();
       binding.q_index.push_back(q);
@@ -147,8 +147,7 @@ const char* DeviceBridge::write(const ActuatorCommands& commands) noexcept {
       const int q = binding.q_index[k];
       const bool position = commands.position_mode[static_cast<std::size_t>(q)] != 0;
       all_position = all_position && position;
-      binding.velocity[static_cast<Eigen::Index>(k)] =
-          position ? 0.0 : commands.joint_velocity[q];
+      binding.velocity[static_cast<Eigen::Index>(k)] = position ? 0.0 : commands.joint_velocity[q];
       binding.position[static_cast<Eigen::Index>(k)] = commands.joint_position[q];
     }
     binding.position_mode = all_position;

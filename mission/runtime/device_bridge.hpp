@@ -23,10 +23,10 @@ namespace uvms::mission {
 /// Why a control tick did not command motion (kOk: it did).
 enum class TickStatus {
   kOk,
-  kDeviceFault,      ///< a device reported a fault or refused a command
-  kNonFiniteState,   ///< a measurement the tick needs is NaN or infinite
-  kSolverFault,      ///< the task-priority solver rejected its input
-  kActuationFault,   ///< the vehicle controller or the allocator rejected its input
+  kDeviceFault,     ///< a device reported a fault or refused a command
+  kNonFiniteState,  ///< a measurement the tick needs is NaN or infinite
+  kSolverFault,     ///< the task-priority solver rejected its input
+  kActuationFault,  ///< the vehicle controller or the allocator rejected its input
 };
 
 [[nodiscard]] const char* toString(TickStatus status) noexcept;

@@ -141,8 +141,8 @@ int JointControlStage::findTrajectory(int arm, std::string_view name) const noex
     }
     // Joint names are unique in both lists: equal sizes and every controller
     // joint present make them the same set.
-    const bool same_joints = std::all_of(
-        joints.begin(), joints.end(), [&](const ControlledJoint& joint) {
+    const bool same_joints =
+        std::all_of(joints.begin(), joints.end(), [&](const ControlledJoint& joint) {
           return std::find(trajectory.joint_names.begin(), trajectory.joint_names.end(),
                            joint.name) != trajectory.joint_names.end();
         });
@@ -157,8 +157,8 @@ std::string JointControlStage::startTrajectory(int arm, int trajectory, double n
   UVMS_ASSERT(trajectory >= 0 && trajectory < static_cast<int>(trajectories_.size()));
   const ArmControl& control = this->arm(arm);
   if (!controllers_.isRunning(control.trajectory->name())) {
-    const SwitchResult result =
-        controllers_.switchControllers({control.trajectory->name()}, {control.velocity->name()}, now);
+    const SwitchResult result = controllers_.switchControllers({control.trajectory->name()},
+                                                               {control.velocity->name()}, now);
     if (!result) {
       return result.error;
     }

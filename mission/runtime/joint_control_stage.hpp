@@ -9,9 +9,9 @@
 // Arms, their controllers, the piston and the predefined trajectories are
 // resolved by name at construction (RuntimeRoles): the tick only indexes.
 
-#include <utility>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "libuvms/control/controller_manager.hpp"

@@ -28,8 +28,8 @@ RuntimeRoles loadRoles(const ConfigNode& node) {
   for (const std::string& arm : arms.keys()) {
     const ConfigNode controllers = arms[arm];
     controllers.expectOnly({"velocity_controller", "trajectory_controller"});
-    roles.arms.push_back({arm, controllers["velocity_controller"],
-                          controllers["trajectory_controller"]});
+    roles.arms.push_back(
+        {arm, controllers["velocity_controller"], controllers["trajectory_controller"]});
   }
   const ConfigNode piston = node["piston"];
   piston.expectOnly({"joint", "controller"});
@@ -42,9 +42,8 @@ RuntimeRoles loadRoles(const ConfigNode& node) {
 }  // namespace
 
 RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& overrides) {
-  root.expectOnly(
-      {"files", "rates", "roles", "contact_filter_cutoff", "touch_depth", "sim", "telemetry",
-       "mission"});
+  root.expectOnly({"files", "rates", "roles", "contact_filter_cutoff", "touch_depth", "sim",
+                   "telemetry", "mission"});
   RuntimeConfig config;
   const ConfigNode files = root["files"];
   files.expectOnly({"urdf", "model", "task_priority", "controllers", "trajectories", "force",

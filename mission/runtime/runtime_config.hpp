@@ -18,10 +18,10 @@ namespace uvms::mission {
 /// resolves each name once, at construction: a name the hierarchy, the
 /// controllers or the model lack is a ConfigError at the node that gave it.
 struct RuntimeRoles {
-  ConfigNode vehicle_position{YAML::Node(), ""};  ///< held at start (position task)
-  ConfigNode vehicle_heading{YAML::Node(), ""};   ///< held at start (heading task)
-  ConfigNode vehicle_velocity{YAML::Node(), ""};  ///< takes the body-twist feed-forward
-  ConfigNode probe_pose{YAML::Node(), ""};        ///< holds the probe between touches
+  ConfigNode vehicle_position{YAML::Node(), ""};      ///< held at start (position task)
+  ConfigNode vehicle_heading{YAML::Node(), ""};       ///< held at start (heading task)
+  ConfigNode vehicle_velocity{YAML::Node(), ""};      ///< takes the body-twist feed-forward
+  ConfigNode probe_pose{YAML::Node(), ""};            ///< holds the probe between touches
   ConfigNode probe_compliant_pose{YAML::Node(), ""};  ///< driven by the admittance
   /// Per arm (a Model arm name): its zeta-fed velocity controller and its
   /// trajectory controller.

@@ -7,7 +7,7 @@ namespace {
 
 /// The task named at `node`, which must be of `type` (ConfigError there).
 uvms::TaskId resolveTask(const TaskHierarchy& hierarchy, const ConfigNode& node, TaskType type,
-                   const char* type_name) {
+                         const char* type_name) {
   const uvms::TaskId task = hierarchy.require(node);
   if (hierarchy.task(task).type() != type) {
     node.fail("task '" + node.as<std::string>() + "' is not a " + type_name + " task");
@@ -20,7 +20,8 @@ uvms::TaskId resolveTask(const TaskHierarchy& hierarchy, const ConfigNode& node,
 TaskPriorityStage::TaskPriorityStage(const Model& model, const RuntimeConfig& config)
     : hierarchy_(parseTaskHierarchy(model, config.task_priority)), solver_(model, hierarchy_) {
   const RuntimeRoles& roles = config.roles;
-  roles_.vehicle_position = resolveTask(hierarchy_, roles.vehicle_position, TaskType::kPose, "pose");
+  roles_.vehicle_position =
+      resolveTask(hierarchy_, roles.vehicle_position, TaskType::kPose, "pose");
   roles_.vehicle_heading =
       resolveTask(hierarchy_, roles.vehicle_heading, TaskType::kHeading, "heading");
   roles_.vehicle_velocity = resolveTask(hierarchy_, roles.vehicle_velocity,

@@ -27,8 +27,8 @@ TickTimeSummary TickTimeStatistics::summarize() const {
   std::vector<double> sorted = samples_;
   std::sort(sorted.begin(), sorted.end());
   const auto rank = [&](double fraction) {
-    const auto index = static_cast<std::size_t>(
-        std::ceil(fraction * static_cast<double>(sorted.size()))) ;
+    const auto index =
+        static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(sorted.size())));
     return sorted[std::min(sorted.size(), std::max<std::size_t>(index, 1)) - 1];
   };
   summary.median = rank(0.5);

@@ -30,8 +30,8 @@ struct VehicleActuationOutput {
   Vector6d achieved_wrench = Vector6d::Zero();  ///< B u [N, N m]
   /// Both steps accepted their input (a saturated allocation is accepted).
   [[nodiscard]] bool ok() const noexcept {
-    return control == VehicleControlStatus::kOk && (allocation == AllocationStatus::kOk ||
-                                                     allocation == AllocationStatus::kSaturated);
+    return control == VehicleControlStatus::kOk &&
+           (allocation == AllocationStatus::kOk || allocation == AllocationStatus::kSaturated);
   }
 };
 

@@ -115,8 +115,7 @@ std::optional<ArmId> VehicleRuntime::findArm(std::string_view name) const {
   return id < 0 ? std::nullopt : std::optional<ArmId>(ArmId{id});
 }
 
-std::optional<TrajectoryId> VehicleRuntime::findTrajectory(ArmId arm,
-                                                           std::string_view name) const {
+std::optional<TrajectoryId> VehicleRuntime::findTrajectory(ArmId arm, std::string_view name) const {
   const int id = pipeline_.jointControl().findTrajectory(arm.index, name);
   return id < 0 ? std::nullopt : std::optional<TrajectoryId>(TrajectoryId{id});
 }
@@ -151,18 +150,16 @@ void VehicleRuntime::tareForceSensor() {
   ft_.requestTare();
 }
 
-CommandOutcome VehicleRuntime::beginContact(const Eigen::Isometry3d& target,
-                                            double desired_force) {
+CommandOutcome VehicleRuntime::beginContact(const Eigen::Isometry3d& target, double desired_force) {
   if (!target.matrix().allFinite() || !std::isfinite(desired_force) || desired_force <= 0.0) {
     return CommandOutcome::refused("a touch needs a finite target and a positive force");
   }
   TaskPriorityStage& tp = pipeline_.taskPriority();
   const TaskRoles& roles = tp.roles();
   pipeline_.contact().beginTouch(target, desired_force);
-  for (const CommandResult result :
-       {tp.solver().setSetpoint(roles.probe_compliant_pose, target),
-        tp.solver().setEnabled(roles.probe_pose, false),
-        tp.solver().setEnabled(roles.probe_compliant_pose, true)}) {
+  for (const CommandResult result : {tp.solver().setSetpoint(roles.probe_compliant_pose, target),
+                                     tp.solver().setEnabled(roles.probe_pose, false),
+                                     tp.solver().setEnabled(roles.probe_compliant_pose, true)}) {
     if (result != CommandResult::kOk) {
       pipeline_.contact().endTouch();
       return CommandOutcome::refused(std::string("starting the touch: ") + toString(result));

@@ -14,10 +14,10 @@
 // * BM_LockStepIteration: a whole lock-step iteration of uvms_mission's loop
 //   without telemetry (control tick + one 10 ms simulator step).
 
-#include <benchmark/benchmark.h>
-
 #include <memory>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "apps/common/thread_cpu_clock.hpp"
 #include "drivers/sim/plant_parameters.hpp"
@@ -197,9 +197,7 @@ class ReplayedJoints final : public Replayed<uvms::drivers::JointDevice> {
   const std::vector<std::string>& jointNames() const noexcept override { return names_; }
   const uvms::drivers::JointFeedback& feedback() const noexcept override { return feedback_; }
   void commandVelocity(const Eigen::Ref<const Eigen::VectorXd>&) noexcept override {}
-  bool commandPosition(const Eigen::Ref<const Eigen::VectorXd>&) noexcept override {
-    return true;
-  }
+  bool commandPosition(const Eigen::Ref<const Eigen::VectorXd>&) noexcept override { return true; }
 
  private:
   std::vector<std::string> names_;
@@ -241,7 +239,8 @@ class ReplayedFt final : public Replayed<uvms::drivers::ForceTorqueDevice> {
 
 class ReplayedThrusters final : public Replayed<uvms::drivers::ThrusterDevice> {
  public:
-  ReplayedThrusters(int count, const Cursor& cursor) : Replayed("thrusters", cursor), count_(count) {}
+  ReplayedThrusters(int count, const Cursor& cursor)
+      : Replayed("thrusters", cursor), count_(count) {}
   int thrusterCount() const noexcept override { return count_; }
   void commandSetpoints(const Eigen::Ref<const Eigen::VectorXd>&) noexcept override {}
   const uvms::drivers::ThrusterFeedback& feedback() const noexcept override { return feedback_; }
@@ -364,8 +363,8 @@ struct Stack {
     const Eigen::Isometry3d eca_target = frame("magnet") * Eigen::Translation3d(0.0, 0.0, 0.2);
     const Eigen::Isometry3d bravo_target =
         frame("probe_tip") * Eigen::Translation3d(0.05, 0.0, 0.1);
-    for (const auto& [name, target] : {std::pair{"eca_ee_pose", eca_target},
-                                       std::pair{"bravo_ee_pose", bravo_target}}) {
+    for (const auto& [name, target] :
+         {std::pair{"eca_ee_pose", eca_target}, std::pair{"bravo_ee_pose", bravo_target}}) {
       const uvms::mission::TaskId task = *runtime.findTask(name);
       if (!runtime.setTaskEnabled(task, true) || !runtime.setTaskTarget(task, target)) {
         throw std::runtime_error(std::string("cannot enable ") + name);

@@ -135,8 +135,9 @@ TEST(DeviceBridge, FaultsAndNonFiniteFeedbackAreReported) {
 TEST(DeviceBridge, WiringMistakesAreRefusedNamingDeviceAndJoint) {
   ScriptedVehicle vehicle;
   VehicleDevices devices = vehicle.devices();
-  ScriptedJoints unknown("bravo", {"bravo_joint1", "bravo_joint2", "bravo_joint3", "bravo_joint4",
-                                   "bravo_joint5", "bravo_joint7"},
+  ScriptedJoints unknown("bravo",
+                         {"bravo_joint1", "bravo_joint2", "bravo_joint3", "bravo_joint4",
+                          "bravo_joint5", "bravo_joint7"},
                          Eigen::VectorXd::Zero(6));
   devices.joints[1] = &unknown;
   std::string error = constructionError(devices);

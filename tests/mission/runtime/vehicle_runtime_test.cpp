@@ -84,21 +84,21 @@ TEST_F(Runtime, RefusedCommandsComeBackWithTheirReason) {
   EXPECT_FALSE(factor);
   EXPECT_NE(factor.reason.find("[0, 1]"), std::string::npos) << factor.reason;
   // A heading task takes no body twist.
-  const CommandOutcome twist = runtime.setVelocityFeedForward(task("auv_heading"), BodyTwist::Zero());
+  const CommandOutcome twist =
+      runtime.setVelocityFeedForward(task("auv_heading"), BodyTwist::Zero());
   EXPECT_FALSE(twist);
   EXPECT_NE(twist.reason.find("auv_heading"), std::string::npos) << twist.reason;
   // Both velocity controllers of the ECA cannot run with its trajectory controller.
-  const CommandOutcome clash = runtime.switchControllers(
-      {*runtime.findController("eca_trajectory")}, {});
+  const CommandOutcome clash =
+      runtime.switchControllers({*runtime.findController("eca_trajectory")}, {});
   EXPECT_FALSE(clash);
   EXPECT_FALSE(clash.reason.empty());
 }
 
 TEST_F(Runtime, ATouchSwapsTheProbeTasks) {
   tick();
-  const Eigen::Isometry3d tip =
-      runtime.pipeline().data().oMf[static_cast<std::size_t>(
-          runtime.pipeline().model().roleFrame("probe_tip"))];
+  const Eigen::Isometry3d tip = runtime.pipeline().data().oMf[static_cast<std::size_t>(
+      runtime.pipeline().model().roleFrame("probe_tip"))];
   ASSERT_TRUE(runtime.beginContact(tip * Eigen::Translation3d(0.0, 0.0, 0.05), 20.0));
   tick();
   EXPECT_TRUE(runtime.taskTracking(task("bravo_ee_compliant_pose")).enabled);
@@ -116,9 +116,8 @@ TEST_F(Runtime, ATouchSwapsTheProbeTasks) {
 // no error, 4 cm beside it is 4 cm.
 TEST_F(Runtime, ContactPositionErrorIgnoresTheProbeAxis) {
   tick();
-  const Eigen::Isometry3d tip =
-      runtime.pipeline().data().oMf[static_cast<std::size_t>(
-          runtime.pipeline().model().roleFrame("probe_tip"))];
+  const Eigen::Isometry3d tip = runtime.pipeline().data().oMf[static_cast<std::size_t>(
+      runtime.pipeline().model().roleFrame("probe_tip"))];
   ASSERT_TRUE(runtime.beginContact(tip * Eigen::Translation3d(0.0, 0.0, 0.05), 20.0));
   EXPECT_LT(runtime.contactReport().position_error, 1e-9);
   ASSERT_TRUE(runtime.beginContact(tip * Eigen::Translation3d(0.04, 0.0, 0.05), 20.0));
