@@ -50,8 +50,8 @@ endfunction()
 
 add_subdirectory(support)
 foreach(dir
-    libuvms/config libuvms/model libuvms/kinematics libuvms/tp libuvms/force libuvms/vehicle
-    libuvms/control libuvms/localization libuvms/navigation
+    libuvms/common libuvms/config libuvms/model libuvms/kinematics libuvms/tp libuvms/force
+    libuvms/vehicle libuvms/control libuvms/localization libuvms/navigation
     drivers/can drivers/serial drivers/vision drivers/sim drivers/nav
     mission/bt mission/nodes mission/runtime mission/trees
     apps interop e2e)

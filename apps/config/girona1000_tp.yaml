@@ -13,8 +13,6 @@ solver:
   # Enabling, disabling or swapping tasks moves zeta from the old hierarchy's
   # solution to the new one's over this time (smoothstep).
   ramp_time: 1.0
-  # Joints at a limit whose activation is searched (at most 2^4 = 16 passes).
-  boundary_search_limit: 4
   # Switch commands blended at once (2^2 = 4 solutions while two run).
   max_running_transitions: 2
 

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "apps/common/app_main.hpp"
@@ -279,7 +281,11 @@ int run(int argc, char** argv) {
     const double now = sim.clock().now();
     runtime.controlTick(now);
     const uvms::mission::TickState& state = runtime.state();
-    localizer.recordPose(now, state.vehicle_pose);
+    if (!localizer.recordPose(now, state.vehicle_pose)) {
+      // The runtime keeps the last finite pose and time only moves forward.
+      throw std::logic_error("the localizer refused the vehicle pose at t = " +
+                             std::to_string(now));
+    }
     telemetry.publishTick(now);
     uvms::apps::MonitorTick monitor_tick;
     monitor_tick.time = now;

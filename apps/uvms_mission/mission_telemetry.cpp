@@ -53,7 +53,7 @@ void MissionTelemetry::publishTick(double now) noexcept {
   const TaskPrioritySolver& solver = runtime_.solver();
   tasks_.count = 0;
   for (int k = 0; k < solver.hierarchy().size(); ++k) {
-    const TaskReport& report = solver.report(k);
+    const TaskReport& report = solver.report(TaskId(k));
     tasks_.add(solver.hierarchy().task(k).name(), report.enabled, report.active, report.error_norm,
                report.within_tolerance);
   }

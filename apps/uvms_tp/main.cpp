@@ -62,9 +62,9 @@ void check(uvms::CommandResult result, const uvms::ConfigNode& node) {
 }
 
 // Applies one task's entry of the setpoints file; every key is checked.
-void applySetpoints(uvms::TaskPrioritySolver& solver, const uvms::Task& task,
+void applySetpoints(uvms::TaskPrioritySolver& solver, uvms::TaskId id,
                     const uvms::ConfigNode& entry) {
-  const std::string& name = task.name();
+  const uvms::Task& task = solver.hierarchy().task(id);
   std::vector<std::string> keys = {"enabled"};
   switch (task.type()) {
     case uvms::TaskType::kPose: {
@@ -82,7 +82,7 @@ void applySetpoints(uvms::TaskPrioritySolver& solver, const uvms::Task& task,
       keys.insert(keys.end(), {"heading", "feedforward"});
       break;
     case uvms::TaskType::kVehicleVelocity:
-      keys.emplace_back("velocity");
+      keys.insert(keys.end(), {"velocity", "feedforward"});
       break;
     case uvms::TaskType::kJointPosition:
       keys.insert(keys.end(), {"q", "feedforward"});
@@ -92,7 +92,7 @@ void applySetpoints(uvms::TaskPrioritySolver& solver, const uvms::Task& task,
   }
   entry.expectOnly(keys);
   if (entry.has("enabled")) {
-    check(solver.setEnabled(name, entry.get<bool>("enabled")), entry["enabled"]);
+    check(solver.setEnabled(id, entry.get<bool>("enabled")), entry["enabled"]);
   }
   if (task.type() == uvms::TaskType::kPose && (entry.has("position") || entry.has("quaternion"))) {
     const auto components = static_cast<const uvms::PoseTask&>(task).components();
@@ -109,18 +109,18 @@ void applySetpoints(uvms::TaskPrioritySolver& solver, const uvms::Task& task,
       }
       pose.linear() = rotation.normalized().toRotationMatrix();
     }
-    check(solver.setSetpoint(name, pose), entry);
+    check(solver.setSetpoint(id, pose), entry);
   }
   if (entry.has("heading")) {
-    check(solver.setSetpoint(name, entry.get<double>("heading")), entry["heading"]);
+    check(solver.setSetpoint(id, entry.get<double>("heading")), entry["heading"]);
   }
   for (const char* key : {"velocity", "q"}) {
     if (entry.has(key)) {
-      check(solver.setSetpoint(name, vectorAt(entry, key, task.dimension())), entry[key]);
+      check(solver.setSetpoint(id, vectorAt(entry, key, task.dimension())), entry[key]);
     }
   }
   if (entry.has("feedforward")) {
-    check(solver.setFeedForward(name, vectorAt(entry, "feedforward", task.dimension())),
+    check(solver.setFeedForward(id, vectorAt(entry, "feedforward", task.dimension())),
           entry["feedforward"]);
   }
 }
@@ -199,11 +199,11 @@ int run(int argc, char** argv) {
     const uvms::ConfigNode setpoints = uvms::ConfigNode::loadFile(cli.value("--setpoints", ""));
     if (!setpoints.yaml().IsNull()) {
       for (const std::string& name : setpoints.keys()) {
-        const int index = hierarchy.find(name);
-        if (index < 0) {
+        const uvms::TaskId id = hierarchy.find(name);
+        if (!id.valid()) {
           setpoints[name].fail("unknown task '" + name + "' (see --list-tasks)");
         }
-        applySetpoints(solver, hierarchy.task(index), setpoints[name]);
+        applySetpoints(solver, id, setpoints[name]);
       }
     }
   }
@@ -223,7 +223,7 @@ int run(int argc, char** argv) {
   json.key("zeta").value(solver.zeta());
   json.key("tasks").beginArray();
   for (int i = 0; i < hierarchy.size(); ++i) {
-    writeTask(json, model, hierarchy.task(i), solver.report(i));
+    writeTask(json, model, hierarchy.task(i), solver.report(uvms::TaskId(i)));
   }
   json.endArray();
   json.endObject();

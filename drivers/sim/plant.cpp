@@ -25,16 +25,6 @@ int requireRole(const Model& model, const char* role) {
   }
 }
 
-bool descendsFrom(const Model& model, int frame, int ancestor) {
-  for (int f = model.frames[static_cast<std::size_t>(frame)].parent; f >= 0;
-       f = model.frames[static_cast<std::size_t>(f)].parent) {
-    if (f == ancestor) {
-      return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 Plant::Plant(const Model& model, const PlantParameters& parameters, const MarkedCylinder& structure,
@@ -88,7 +78,7 @@ Plant::Plant(const Model& model, const PlantParameters& parameters, const Marked
     servos_.push_back(servo);
   }
   for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
-    if (descendsFrom(model, f, ft_frame_)) {
+    if (f != ft_frame_ && isAncestor(model, ft_frame_, f)) {
       tool_frames_.push_back(f);
     }
   }

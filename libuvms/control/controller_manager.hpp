@@ -31,7 +31,7 @@ namespace uvms {
 class ConfigNode;
 
 /// Outcome of a switch request.
-struct SwitchResult {
+struct [[nodiscard]] SwitchResult {
   bool ok = true;
   std::string error;  ///< why it was refused (empty when ok)
   explicit operator bool() const noexcept { return ok; }
@@ -54,8 +54,8 @@ class ControllerManager {
 
   /// Stops `stop`, then starts `start`, atomically (see above). `now` [s] is
   /// passed to the controllers' stopping()/starting().
-  SwitchResult switchControllers(const std::vector<std::string>& start,
-                                 const std::vector<std::string>& stop, double now);
+  [[nodiscard]] SwitchResult switchControllers(const std::vector<std::string>& start,
+                                               const std::vector<std::string>& stop, double now);
 
   /// Runs every running controller once. Allocation-free.
   void update(double now, double dt) noexcept;

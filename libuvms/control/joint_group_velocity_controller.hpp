@@ -39,11 +39,11 @@ class JointGroupVelocityController final : public Controller {
 
   /// New setpoints [rad/s or m/s], in joints() order. On a wrong size or a
   /// non-finite entry the command becomes zero and false is returned.
-  bool setCommand(const Eigen::Ref<const Eigen::VectorXd>& velocities) noexcept;
+  [[nodiscard]] bool setCommand(const Eigen::Ref<const Eigen::VectorXd>& velocities) noexcept;
   /// Same, picking this group's joints from a system velocity zeta (the TP
   /// output, Model zeta order). False (and zero) if zeta has the wrong size,
   /// non-finite entries or a joint of the group has no zeta column.
-  bool setCommandFromZeta(const Eigen::Ref<const Eigen::VectorXd>& zeta) noexcept;
+  [[nodiscard]] bool setCommandFromZeta(const Eigen::Ref<const Eigen::VectorXd>& zeta) noexcept;
   /// The setpoints being sent (after clamping).
   const Eigen::VectorXd& command() const noexcept { return command_; }
 

@@ -40,7 +40,7 @@ class JointPositionController final : public Controller {
 
   /// New setpoint [rad or m]; rejected (false, setpoint unchanged) when not
   /// finite or outside the joint's limits.
-  bool setSetpoint(double position) noexcept;
+  [[nodiscard]] bool setSetpoint(double position) noexcept;
   double setpoint() const noexcept { return setpoint_; }
   /// Whether the measured position is within the tolerance of the setpoint.
   bool atSetpoint() const noexcept;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "libuvms/common/assert.hpp"
 #include "libuvms/config/config_node.hpp"
 #include "libuvms/control/cubic_hermite.hpp"
 
@@ -147,6 +148,8 @@ std::unique_ptr<JointTrajectoryController> JointTrajectoryController::fromConfig
 
 void JointTrajectoryController::sample(double t, Eigen::Ref<Eigen::VectorXd> position,
                                        Eigen::Ref<Eigen::VectorXd> velocity) const noexcept {
+  UVMS_ASSERT(position.size() == knot_positions_.rows());
+  UVMS_ASSERT(velocity.size() == knot_velocities_.rows());
   const int last = knots_ - 1;
   if (last == 0 || t >= knot_times_[static_cast<std::size_t>(last)]) {
     position = knot_positions_.col(last);

@@ -26,6 +26,7 @@
 
 #include <Eigen/Core>
 
+#include "libuvms/common/nodiscard.hpp"
 #include "libuvms/control/controlled_joint.hpp"
 #include "libuvms/control/controller.hpp"
 #include "libuvms/control/joint_pid.hpp"
@@ -51,7 +52,7 @@ enum class TrajectoryState { kIdle, kExecuting, kSucceeded, kAborted, kCanceled 
 /// Why a goal was aborted.
 enum class TrajectoryError { kNone, kPathTolerance, kGoalTolerance };
 /// Why follow() refused a trajectory.
-enum class FollowResult {
+enum class UVMS_NODISCARD FollowResult {
   kAccepted,
   kNotRunning,     ///< the controller is stopped
   kWrongJoints,    ///< joint names are not exactly this controller's joints
@@ -104,7 +105,7 @@ class JointTrajectoryController final : public Controller {
   /// names may come in any order. Refused (and the current goal kept) when
   /// the spline from the current desired state to the first waypoint would
   /// exceed a velocity or position limit. Allocation-free.
-  FollowResult follow(const JointTrajectory& trajectory, double now) noexcept;
+  [[nodiscard]] FollowResult follow(const JointTrajectory& trajectory, double now) noexcept;
   /// Abandons the current goal and holds the joints where they are.
   void cancel(double now) noexcept;
 

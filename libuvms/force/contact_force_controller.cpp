@@ -1,7 +1,10 @@
 #include "libuvms/force/contact_force_controller.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+
+#include "libuvms/common/assert.hpp"
 
 namespace uvms {
 
@@ -29,6 +32,8 @@ void ContactForceController::startTouch(const Wrench& desired) noexcept {
 const ContactForceOutput& ContactForceController::update(const Data& data, const Wrench& raw,
                                                          const Eigen::Isometry3d& desired_pose,
                                                          double dt) noexcept {
+  UVMS_ASSERT(data.oMf.size() >
+              static_cast<std::size_t>(std::max({sensor_frame_, tip_frame_, magnet_frame_})));
   const Eigen::Isometry3d& sensor = data.oMf[static_cast<std::size_t>(sensor_frame_)];
   const Eigen::Isometry3d& tip = data.oMf[static_cast<std::size_t>(tip_frame_)];
   const Eigen::Isometry3d& body = data.oMf[0];

@@ -40,8 +40,9 @@ class ContactForceController {
   /// One control tick. `data` must hold forward kinematics at the measured
   /// configuration; `raw` is the FT reading (ft_processing.hpp convention),
   /// `desired_pose` the probe-tip setpoint behind the surface (NED).
-  const ContactForceOutput& update(const Data& data, const Wrench& raw,
-                                   const Eigen::Isometry3d& desired_pose, double dt) noexcept;
+  [[nodiscard]] const ContactForceOutput& update(const Data& data, const Wrench& raw,
+                                                 const Eigen::Isometry3d& desired_pose,
+                                                 double dt) noexcept;
   const ContactForceOutput& output() const noexcept { return out_; }
 
   /// Share c of the probe reaction the feed-forward cancels, in [0, 1]

@@ -21,6 +21,7 @@
 
 #include <Eigen/Geometry>
 
+#include "libuvms/common/nodiscard.hpp"
 #include "libuvms/config/config_node.hpp"
 #include "libuvms/force/low_pass_filter.hpp"
 #include "libuvms/force/tool_compensation.hpp"
@@ -29,7 +30,7 @@
 namespace uvms {
 
 /// Health of the last FT sample.
-enum class FtStatus : std::uint8_t {
+enum class UVMS_NODISCARD FtStatus : std::uint8_t {
   kOk,         ///< processed normally
   kNonFinite,  ///< NaN/Inf in the reading or the frame poses: ignored, output held
   kSaturated,  ///< a component at or beyond its saturation level: processed, but the
@@ -92,8 +93,10 @@ class FtProcessor {
   /// poses in NED of the sensor and tip frames (forward kinematics), `dt`
   /// [s] the time since the previous sample (the filter holds for dt <= 0).
   /// A non-finite input leaves the output unchanged except for its status.
-  const ContactWrench& update(const Wrench& raw, const Eigen::Isometry3d& world_T_sensor,
-                              const Eigen::Isometry3d& world_T_tip, double dt) noexcept;
+  [[nodiscard]] const ContactWrench& update(const Wrench& raw,
+                                            const Eigen::Isometry3d& world_T_sensor,
+                                            const Eigen::Isometry3d& world_T_tip,
+                                            double dt) noexcept;
   const ContactWrench& output() const noexcept { return out_; }
 
   const FtProcessingParams& params() const noexcept { return params_; }

@@ -1,5 +1,7 @@
 #include "libuvms/kinematics/forward_kinematics.hpp"
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 
 Eigen::Isometry3d jointTransform(const Joint& joint, double position) noexcept {
@@ -16,6 +18,9 @@ Eigen::Isometry3d jointTransform(const Joint& joint, double position) noexcept {
 
 void forwardKinematics(const Model& model, Data& data, const Eigen::Isometry3d& vehicle_pose,
                        const Eigen::Ref<const Eigen::VectorXd>& q) noexcept {
+  UVMS_ASSERT(q.size() == model.nq);
+  UVMS_ASSERT(data.q.size() == model.nq);
+  UVMS_ASSERT(data.oMf.size() == model.frames.size());
   data.q = q;
   data.oMf[0] = vehicle_pose;
   // Frames are stored parents first, so one pass suffices.

@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 namespace {
 
@@ -15,6 +17,9 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 void frameJacobian(const Model& model, const Data& data, int frame,
                    Eigen::Ref<Jacobian> J) noexcept {
+  UVMS_ASSERT(frame >= 0 && static_cast<std::size_t>(frame) < model.frames.size());
+  UVMS_ASSERT(data.oMf.size() == model.frames.size());
+  UVMS_ASSERT(J.cols() == model.nv);
   J.setZero();
   const Eigen::Isometry3d& body = data.oMf[0];
   const Eigen::Vector3d p = data.oMf[frame].translation();

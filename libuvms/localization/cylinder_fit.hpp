@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include "libuvms/common/nodiscard.hpp"
 #include "libuvms/config/config_node.hpp"
 #include "libuvms/localization/marker_map.hpp"
 
@@ -42,7 +43,7 @@ struct CylinderFitConfig {
 CylinderFitConfig loadCylinderFitConfig(const ConfigNode& node);
 
 /// Outcome of a fit.
-enum class CylinderFitStatus {
+enum class UVMS_NODISCARD CylinderFitStatus {
   kOk,
   kTooFewMarkers,
   kCollinear,
@@ -59,7 +60,7 @@ const char* toString(CylinderFitStatus status) noexcept;
 /// The fitted structure. Structure coordinates (see setpoints.hpp) have
 /// their origin on the axis at `top_depth` and angle 0 towards the
 /// reference (topmost) marker.
-struct CylinderFit {
+struct [[nodiscard]] CylinderFit {
   CylinderFitStatus status = CylinderFitStatus::kInvalidInput;
   std::string message;  ///< why it failed, with the numbers; empty when ok
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< [m] NED x, y of the axis
@@ -82,7 +83,7 @@ struct CylinderFit {
 /// ignored). Markers with a zero `normal` take no part in the side check. Throws
 /// std::invalid_argument only for a non-positive radius in `config`; every data problem is a
 /// status.
-CylinderFit fitCylinder(const std::vector<MarkerEstimate>& markers,
-                        const CylinderFitConfig& config);
+[[nodiscard]] CylinderFit fitCylinder(const std::vector<MarkerEstimate>& markers,
+                                      const CylinderFitConfig& config);
 
 }  // namespace uvms

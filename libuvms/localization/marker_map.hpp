@@ -47,7 +47,7 @@ struct MarkerEstimate {
 };
 
 /// What one add() did with a frame's observations.
-struct MarkerMapUpdate {
+struct [[nodiscard]] MarkerMapUpdate {
   bool pose_valid = false;  ///< false: no valid navigation for the frame, nothing added
   int accepted = 0;
   int rejected_quality = 0;  ///< decision margin, reprojection error or non-finite pose
@@ -63,11 +63,11 @@ class MarkerMap {
 
   /// Adds one image's observations taken with the body at `world_T_body`.
   /// A non-finite or non-rigid pose rejects the whole frame.
-  MarkerMapUpdate add(const Eigen::Isometry3d& world_T_body,
-                      const std::vector<MarkerObservation>& observations);
+  [[nodiscard]] MarkerMapUpdate add(const Eigen::Isometry3d& world_T_body,
+                                    const std::vector<MarkerObservation>& observations);
   /// Same, with the body pose looked up in `history` at the image's `stamp`.
-  MarkerMapUpdate add(double stamp, const PoseHistory& history,
-                      const std::vector<MarkerObservation>& observations);
+  [[nodiscard]] MarkerMapUpdate add(double stamp, const PoseHistory& history,
+                                    const std::vector<MarkerObservation>& observations);
 
   /// Every marker seen so far, by increasing ID.
   std::vector<MarkerEstimate> estimates() const;

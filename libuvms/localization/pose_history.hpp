@@ -23,12 +23,12 @@ class PoseHistory {
   /// Appends the body pose in NED at `stamp` [s]. Returns false and ignores
   /// the sample if it is non-finite, its rotation is not orthonormal (1e-6),
   /// or its stamp is not after the newest one.
-  bool push(double stamp, const Eigen::Isometry3d& world_T_body) noexcept;
+  [[nodiscard]] bool push(double stamp, const Eigen::Isometry3d& world_T_body) noexcept;
 
   /// The pose at `stamp`: position interpolated linearly and orientation by
   /// slerp between the two samples around it. False (pose untouched) when
   /// `stamp` is outside the stored span or falls in a gap wider than max_gap.
-  bool poseAt(double stamp, Eigen::Isometry3d& world_T_body) const noexcept;
+  [[nodiscard]] bool poseAt(double stamp, Eigen::Isometry3d& world_T_body) const noexcept;
 
   std::size_t size() const noexcept { return size_; }
   void clear() noexcept { size_ = 0; }

@@ -221,16 +221,6 @@ class ModelBuilder {
     return joint;
   }
 
-  // True if `ancestor` is on the path from the base to `frame` (or is it).
-  bool isAncestor(int ancestor, int frame) const {
-    for (int f = frame; f >= 0; f = model_.frames[f].parent) {
-      if (f == ancestor) {
-        return true;
-      }
-    }
-    return false;
-  }
-
   void assignArms(const ConfigNode& arms) {
     model_.nv = kVehicleDofs;
     for (const auto& a : arms.elements()) {
@@ -239,7 +229,7 @@ class ModelBuilder {
       arm.name = a.get<std::string>("name");
       arm.base_frame = requireFrame(a["base_frame"]);
       arm.tool_frame = requireFrame(a["tool_frame"]);
-      if (!isAncestor(arm.base_frame, arm.tool_frame)) {
+      if (!isAncestor(model_, arm.base_frame, arm.tool_frame)) {
         a["tool_frame"].fail("tool frame is not downstream of base frame '" +
                              model_.frames[arm.base_frame].name + "'");
       }
@@ -248,8 +238,8 @@ class ModelBuilder {
       for (const auto& j : a["joints"].elements()) {
         const int joint = requireMovableJoint(j);
         Joint& jm = model_.joints[joint];
-        if (!isAncestor(previous_child, jm.parent_frame) ||
-            !isAncestor(jm.child_frame, arm.tool_frame)) {
+        if (!isAncestor(model_, previous_child, jm.parent_frame) ||
+            !isAncestor(model_, jm.child_frame, arm.tool_frame)) {
           j.fail("joint '" + jm.name +
                  "' is not the next joint on the chain from the base frame to the tool frame");
         }
@@ -341,6 +331,15 @@ std::string readFile(const std::string& path) {
 }
 
 }  // namespace
+
+bool isAncestor(const Model& model, int ancestor, int frame) noexcept {
+  for (int f = frame; f >= 0; f = model.frames[static_cast<std::size_t>(f)].parent) {
+    if (f == ancestor) {
+      return true;
+    }
+  }
+  return false;
+}
 
 int Model::findFrame(std::string_view name) const noexcept {
   for (std::size_t i = 0; i < frames.size(); ++i) {

@@ -100,6 +100,10 @@ struct Model {
   std::vector<int> q_joints;
 };
 
+/// True when `ancestor` is `frame` or on its path to the base frame (the one
+/// frame-ancestry walk of the code base).
+bool isAncestor(const Model& model, int ancestor, int frame) noexcept;
+
 /// Thrown when a URDF is malformed or inconsistent with the model YAML; the
 /// message names the file and the offending element.
 class ModelError : public std::runtime_error {

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 
 DampedPseudoInverse::DampedPseudoInverse() : cholesky_(kMaxTaskRows), eigen_(kMaxTaskRows) {}
 
 void DampedPseudoInverse::compute(const TaskMatrix& A, const DampingRule& rule) noexcept {
+  UVMS_ASSERT(rule.threshold > 0.0 && rule.max_damping > 0.0);
   const Eigen::Index m = A.rows();
   const Eigen::Index n = A.cols();
   conditioning_ = Conditioning{};
@@ -52,6 +55,7 @@ void DampedPseudoInverse::compute(const TaskMatrix& A, const DampingRule& rule) 
 }
 
 void DampedPseudoInverse::projector(const TaskMatrix& A, VelocityMatrix& out) const noexcept {
+  UVMS_ASSERT(A.rows() == inverse_.cols() && A.cols() == inverse_.rows());
   out.noalias() = inverse_ * A;
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 
 double heading(const Eigen::Matrix3d& R) noexcept {
@@ -19,15 +21,7 @@ HeadingTask::HeadingTask(Common common, const Params& params)
 
 CommandResult HeadingTask::setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
                                      TaskSetpoint& setpoint) const noexcept {
-  if (value.size() != 1) {
-    return CommandResult::kWrongSize;
-  }
-  if (!value.allFinite()) {
-    return CommandResult::kNotFinite;
-  }
-  setpoint.value = value;
-  setpoint.set = true;
-  return CommandResult::kOk;
+  return storeVector(value, setpoint);
 }
 
 void HeadingTask::latch(const TaskContext& context, TaskSetpoint& setpoint) const noexcept {
@@ -36,6 +30,8 @@ void HeadingTask::latch(const TaskContext& context, TaskSetpoint& setpoint) cons
 
 void HeadingTask::evaluate(const TaskContext& context, const TaskSetpoint& setpoint,
                            TaskEvaluation& out) const noexcept {
+  checkContext(context, out);
+  UVMS_ASSERT(setpoint.value.size() == 1);
   frameJacobian(context.model, context.kinematics, params_.frame, out.frame_jacobian);
   const Eigen::Matrix3d& R = context.kinematics.oMf[params_.frame].linear();
   const double d = R(0, 0) * R(0, 0) + R(1, 0) * R(1, 0);

@@ -29,8 +29,8 @@ class HeadingTask final : public Task {
   HeadingTask(Common common, const Params& params);
 
   /// Takes a 1-vector: the desired heading [rad].
-  CommandResult setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
-                          TaskSetpoint& setpoint) const noexcept override;
+  [[nodiscard]] CommandResult setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
+                                        TaskSetpoint& setpoint) const noexcept override;
   void latch(const TaskContext& context, TaskSetpoint& setpoint) const noexcept override;
   void evaluate(const TaskContext& context, const TaskSetpoint& setpoint,
                 TaskEvaluation& out) const noexcept override;

@@ -1,7 +1,8 @@
 #include "libuvms/tp/joint_limit_task.hpp"
 
-#include <algorithm>
 #include <utility>
+
+#include "libuvms/common/assert.hpp"
 
 namespace uvms {
 
@@ -10,6 +11,7 @@ JointLimitTask::JointLimitTask(Common common, Params params)
 
 void JointLimitTask::updateBoundary(const TaskContext& context,
                                     JointLimitState& state) const noexcept {
+  UVMS_ASSERT(context.kinematics.q.size() == context.model.nq);
   const double margin = params_.activation_margin;
   const double leave = margin + params_.hysteresis;
   for (int i = 0; i < dimension(); ++i) {
@@ -40,6 +42,8 @@ void JointLimitTask::updateBoundary(const TaskContext& context,
 
 bool JointLimitTask::releases(int row, const Model& model, const JointLimitState& state,
                               const VelocityVector& zeta) const noexcept {
+  UVMS_ASSERT(row >= 0 && row < dimension());
+  UVMS_ASSERT(zeta.size() == model.nv);
   const auto r = static_cast<std::size_t>(row);
   const Joint& joint = model.joints[params_.joints[r]];
   const double needed = state.applied[r] ? params_.release_velocity : 0.0;
@@ -54,18 +58,11 @@ bool JointLimitTask::releases(int row, const Model& model, const JointLimitState
   return true;
 }
 
-double JointLimitTask::depth(int row, const TaskContext& context) const noexcept {
-  const Joint& joint = context.model.joints[params_.joints[static_cast<std::size_t>(row)]];
-  const double q = context.kinematics.q[joint.q_index];
-  const double into_lower = joint.lower + params_.activation_margin - q;
-  const double into_upper = q - (joint.upper - params_.activation_margin);
-  return std::max(0.0, std::max(into_lower, into_upper));
-}
-
 void JointLimitTask::latch(const TaskContext&, TaskSetpoint&) const noexcept {}
 
 void JointLimitTask::evaluate(const TaskContext& context, const TaskSetpoint&,
                               TaskEvaluation& out) const noexcept {
+  checkContext(context, out);
   const int m = dimension();
   out.jacobian.setZero(m, context.model.nv);
   out.error.resize(m);

@@ -66,8 +66,6 @@ class JointLimitTask final : public Task {
   /// solution `zeta` computed without it (it moves the joint back inside).
   bool releases(int row, const Model& model, const JointLimitState& state,
                 const VelocityVector& zeta) const noexcept;
-  /// How far candidate `row` is inside its activation band (0 at its edge or beyond).
-  double depth(int row, const TaskContext& context) const noexcept;
 
   /// Set tasks have no setpoint: nothing to latch.
   void latch(const TaskContext& context, TaskSetpoint& setpoint) const noexcept override;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 
 JointPositionTask::JointPositionTask(Common common, Params params)
@@ -9,15 +11,7 @@ JointPositionTask::JointPositionTask(Common common, Params params)
 
 CommandResult JointPositionTask::setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
                                            TaskSetpoint& setpoint) const noexcept {
-  if (value.size() != dimension()) {
-    return CommandResult::kWrongSize;
-  }
-  if (!value.allFinite()) {
-    return CommandResult::kNotFinite;
-  }
-  setpoint.value = value;
-  setpoint.set = true;
-  return CommandResult::kOk;
+  return storeVector(value, setpoint);
 }
 
 void JointPositionTask::latch(const TaskContext& context, TaskSetpoint& setpoint) const noexcept {
@@ -30,6 +24,8 @@ void JointPositionTask::latch(const TaskContext& context, TaskSetpoint& setpoint
 
 void JointPositionTask::evaluate(const TaskContext& context, const TaskSetpoint& setpoint,
                                  TaskEvaluation& out) const noexcept {
+  checkContext(context, out);
+  UVMS_ASSERT(setpoint.value.size() == dimension());
   const int m = dimension();
   out.jacobian.setZero(m, context.model.nv);
   out.error.resize(m);

@@ -24,8 +24,8 @@ class JointPositionTask final : public Task {
   JointPositionTask(Common common, Params params);
 
   /// Takes the desired position of each configured joint, in order.
-  CommandResult setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
-                          TaskSetpoint& setpoint) const noexcept override;
+  [[nodiscard]] CommandResult setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
+                                        TaskSetpoint& setpoint) const noexcept override;
   void latch(const TaskContext& context, TaskSetpoint& setpoint) const noexcept override;
   void evaluate(const TaskContext& context, const TaskSetpoint& setpoint,
                 TaskEvaluation& out) const noexcept override;

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 
 Eigen::Vector3d orientationError(const Eigen::Matrix3d& desired,
@@ -43,15 +45,12 @@ CommandResult PoseTask::setVector(const Eigen::Ref<const Eigen::VectorXd>& value
   if (params_.components != PoseComponents::kPosition) {
     return CommandResult::kWrongSetpointKind;
   }
-  if (value.size() != 3) {
-    return CommandResult::kWrongSize;
+  const CommandResult result = checkVector(value, 3);
+  if (result == CommandResult::kOk) {
+    setpoint.pose.translation() = value;
+    setpoint.set = true;
   }
-  if (!value.allFinite()) {
-    return CommandResult::kNotFinite;
-  }
-  setpoint.pose.translation() = value;
-  setpoint.set = true;
-  return CommandResult::kOk;
+  return result;
 }
 
 void PoseTask::latch(const TaskContext& context, TaskSetpoint& setpoint) const noexcept {
@@ -60,6 +59,7 @@ void PoseTask::latch(const TaskContext& context, TaskSetpoint& setpoint) const n
 
 void PoseTask::evaluate(const TaskContext& context, const TaskSetpoint& setpoint,
                         TaskEvaluation& out) const noexcept {
+  checkContext(context, out);
   frameJacobian(context.model, context.kinematics, params_.frame, out.frame_jacobian);
   const Eigen::Isometry3d& placement = context.kinematics.oMf[params_.frame];
   const Eigen::Vector3d position_error = setpoint.pose.translation() - placement.translation();

@@ -45,11 +45,11 @@ class PoseTask final : public Task {
   PoseComponents components() const noexcept { return params_.components; }
 
   /// Any kind takes a pose; position-only tasks ignore its rotation.
-  CommandResult setPose(const Eigen::Isometry3d& pose,
-                        TaskSetpoint& setpoint) const noexcept override;
+  [[nodiscard]] CommandResult setPose(const Eigen::Isometry3d& pose,
+                                      TaskSetpoint& setpoint) const noexcept override;
   /// Position-only tasks also take a 3-vector (NED position) [m].
-  CommandResult setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
-                          TaskSetpoint& setpoint) const noexcept override;
+  [[nodiscard]] CommandResult setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
+                                        TaskSetpoint& setpoint) const noexcept override;
   void latch(const TaskContext& context, TaskSetpoint& setpoint) const noexcept override;
   void evaluate(const TaskContext& context, const TaskSetpoint& setpoint,
                 TaskEvaluation& out) const noexcept override;

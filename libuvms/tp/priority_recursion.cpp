@@ -1,5 +1,7 @@
 #include "libuvms/tp/priority_recursion.hpp"
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 
 PriorityRecursion::PriorityRecursion(int nv) : nv_(nv) {
@@ -12,7 +14,10 @@ void PriorityRecursion::reset() noexcept {
 }
 
 Conditioning PriorityRecursion::addTask(const TaskMatrix& J, const TaskVector& sigma_dot_ref,
-                                        Recursion recursion, const DampingRule& damping) noexcept {
+                                        Recursion recursion, const DampingRule& damping,
+                                        Projector projector) noexcept {
+  UVMS_ASSERT(J.cols() == nv_);
+  UVMS_ASSERT(sigma_dot_ref.size() == J.rows());
   projected_.noalias() = J * null_space_;
   projected_inverse_.compute(projected_, damping);
   Conditioning conditioning = projected_inverse_.conditioning();
@@ -28,8 +33,10 @@ Conditioning PriorityRecursion::addTask(const TaskMatrix& J, const TaskVector& s
     zeta_ += step_;
     conditioning.damped = conditioning.damped || task_inverse_.conditioning().damped;
   }
-  projected_inverse_.projector(projected_, projector_);
-  null_space_ -= projector_;
+  if (projector == Projector::kUpdate) {
+    projected_inverse_.projector(projected_, projector_);
+    null_space_ -= projector_;
+  }
   return conditioning;
 }
 

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 
 const char* toString(CommandResult result) noexcept {
@@ -35,17 +37,41 @@ CommandResult Task::setVector(const Eigen::Ref<const Eigen::VectorXd>&,
 
 CommandResult Task::setFeedForward(const Eigen::Ref<const Eigen::VectorXd>& value,
                                    TaskSetpoint& setpoint) const noexcept {
-  if (value.size() != dimension()) {
+  const CommandResult result = checkVector(value, dimension());
+  if (result == CommandResult::kOk) {
+    setpoint.feedforward = value;
+  }
+  return result;
+}
+
+CommandResult Task::storeVector(const Eigen::Ref<const Eigen::VectorXd>& value,
+                                TaskSetpoint& setpoint) const noexcept {
+  const CommandResult result = checkVector(value, dimension());
+  if (result == CommandResult::kOk) {
+    setpoint.value = value;
+    setpoint.set = true;
+  }
+  return result;
+}
+
+CommandResult Task::checkVector(const Eigen::Ref<const Eigen::VectorXd>& value, int size) noexcept {
+  if (value.size() != size) {
     return CommandResult::kWrongSize;
   }
   if (!value.allFinite()) {
     return CommandResult::kNotFinite;
   }
-  setpoint.feedforward = value;
   return CommandResult::kOk;
 }
 
+void Task::checkContext(const TaskContext& context, const TaskEvaluation& out) const noexcept {
+  UVMS_ASSERT(context.kinematics.q.size() == context.model.nq);
+  UVMS_ASSERT(context.kinematics.oMf.size() == context.model.frames.size());
+  UVMS_ASSERT(out.frame_jacobian.cols() == context.model.nv);
+}
+
 void Task::regulate(const TaskSetpoint& setpoint, TaskEvaluation& out) const noexcept {
+  UVMS_ASSERT(setpoint.feedforward.size() == dimension());
   out.sigma_dot_ref = common_.gain.cwiseProduct(out.error) + setpoint.feedforward;
 }
 

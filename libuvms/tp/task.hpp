@@ -17,6 +17,7 @@
 
 #include <Eigen/Geometry>
 
+#include "libuvms/common/nodiscard.hpp"
 #include "libuvms/kinematics/jacobian.hpp"
 #include "libuvms/model/data.hpp"
 #include "libuvms/model/model.hpp"
@@ -28,9 +29,9 @@ namespace uvms {
 enum class TaskType { kPose, kHeading, kVehicleVelocity, kJointPosition, kJointLimits };
 
 /// Outcome of a runtime command (enable, setpoint, feed-forward).
-enum class CommandResult {
+enum class UVMS_NODISCARD CommandResult {
   kOk,
-  kUnknownTask,        ///< no task has that name
+  kUnknownTask,        ///< the TaskId names no task of the hierarchy
   kWrongSetpointKind,  ///< e.g. a pose given to a heading task
   kWrongSize,          ///< vector of the wrong length for the task
   kNotFinite,          ///< NaN or infinity in the value
@@ -93,14 +94,14 @@ class Task {
   bool enabledAtStart() const noexcept { return common_.enabled; }
 
   /// Stores a pose setpoint (NED); kWrongSetpointKind unless the task takes one.
-  virtual CommandResult setPose(const Eigen::Isometry3d& pose,
-                                TaskSetpoint& setpoint) const noexcept;
+  [[nodiscard]] virtual CommandResult setPose(const Eigen::Isometry3d& pose,
+                                              TaskSetpoint& setpoint) const noexcept;
   /// Stores a vector setpoint; kWrongSetpointKind unless the task takes one.
-  virtual CommandResult setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
-                                  TaskSetpoint& setpoint) const noexcept;
+  [[nodiscard]] virtual CommandResult setVector(const Eigen::Ref<const Eigen::VectorXd>& value,
+                                                TaskSetpoint& setpoint) const noexcept;
   /// Stores the feed-forward sigma_dot_ff (size: dimension()).
-  virtual CommandResult setFeedForward(const Eigen::Ref<const Eigen::VectorXd>& value,
-                                       TaskSetpoint& setpoint) const noexcept;
+  [[nodiscard]] CommandResult setFeedForward(const Eigen::Ref<const Eigen::VectorXd>& value,
+                                             TaskSetpoint& setpoint) const noexcept;
   /// Makes the current value of sigma the setpoint (holding still).
   virtual void latch(const TaskContext& context, TaskSetpoint& setpoint) const noexcept = 0;
   /// Computes J, the error, sigma_dot_ref and the tolerance check.
@@ -109,6 +110,15 @@ class Task {
 
  protected:
   Task(TaskType type, Common common);
+  /// The setVector of tasks whose setpoint is a dimension()-vector: checks
+  /// size and finiteness, then stores it in setpoint.value.
+  [[nodiscard]] CommandResult storeVector(const Eigen::Ref<const Eigen::VectorXd>& value,
+                                          TaskSetpoint& setpoint) const noexcept;
+  /// kOk, or why `value` cannot be a `size`-vector command.
+  [[nodiscard]] static CommandResult checkVector(const Eigen::Ref<const Eigen::VectorXd>& value,
+                                                 int size) noexcept;
+  /// Checks the sizes evaluate() relies on (UVMS_ASSERT).
+  void checkContext(const TaskContext& context, const TaskEvaluation& out) const noexcept;
   /// K (sigma_d - sigma) + sigma_dot_ff, before saturation.
   void regulate(const TaskSetpoint& setpoint, TaskEvaluation& out) const noexcept;
 

@@ -219,7 +219,7 @@ std::unique_ptr<Task> jointLimitTask(const Model& model, const ConfigNode& entry
 
 SolverOptions solverOptions(const ConfigNode& node, double& ramp_time) {
   node.expectOnly({"recursion", "singular_value_threshold", "max_damping", "ramp_time",
-                   "boundary_search_limit", "max_running_transitions"});
+                   "max_running_transitions"});
   SolverOptions options;
   const ConfigNode recursion = node["recursion"];
   const auto name = recursion.as<std::string>();
@@ -234,12 +234,6 @@ SolverOptions solverOptions(const ConfigNode& node, double& ramp_time) {
   options.damping.threshold = node.getInRange("singular_value_threshold", 1e-6, 10.0);
   options.damping.max_damping = node.getInRange("max_damping", 1e-6, 10.0);
   ramp_time = node.getInRange("ramp_time", 0.0, kMaxTime);
-  // 2^8 = 256 passes is already far beyond the tick budget.
-  const ConfigNode limit = node["boundary_search_limit"];
-  options.boundary_search_limit = limit.as<int>();
-  if (options.boundary_search_limit < 0 || options.boundary_search_limit > 8) {
-    limit.fail("expected an integer in [0, 8]");
-  }
   const ConfigNode running = node["max_running_transitions"];
   options.max_running_transitions = running.as<int>();
   if (options.max_running_transitions < 1 ||
@@ -275,11 +269,12 @@ VelocityVector velocityLimits(const Model& model, const ConfigNode& node) {
 
 TaskHierarchy::TaskHierarchy(const Model& model, const SolverOptions& options,
                              const VelocityVector& velocity_limits,
-                             std::vector<std::unique_ptr<Task>> tasks)
+                             std::vector<std::unique_ptr<Task>> tasks, std::string source)
     : options_(options),
       velocity_limits_(velocity_limits),
       controlled_(static_cast<std::size_t>(model.nv), true),
-      tasks_(std::move(tasks)) {
+      tasks_(std::move(tasks)),
+      source_(std::move(source)) {
   if (model.nv > kMaxVelocities || tasks_.size() > static_cast<std::size_t>(kMaxTasks) ||
       velocity_limits_.size() != model.nv) {
     throw std::invalid_argument("TaskHierarchy: at most " + std::to_string(kMaxVelocities) +
@@ -292,13 +287,38 @@ TaskHierarchy::TaskHierarchy(const Model& model, const SolverOptions& options,
   }
 }
 
-int TaskHierarchy::find(std::string_view name) const noexcept {
+TaskId TaskHierarchy::find(std::string_view name) const noexcept {
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     if (tasks_[i]->name() == name) {
-      return static_cast<int>(i);
+      return TaskId(static_cast<int>(i));
     }
   }
-  return -1;
+  return TaskId();
+}
+
+std::string TaskHierarchy::missing(std::string_view name) const {
+  std::string message = "no task '" + std::string(name) + "' in " + source_ + " (tasks:";
+  for (const auto& task : tasks_) {
+    message += ' ' + task->name();
+  }
+  return message + ")";
+}
+
+TaskId TaskHierarchy::require(std::string_view name, std::string_view where) const {
+  const TaskId id = find(name);
+  if (!id.valid()) {
+    throw ConfigError(std::string(where) + ": " + missing(name));
+  }
+  return id;
+}
+
+TaskId TaskHierarchy::require(const ConfigNode& node) const {
+  const auto name = node.as<std::string>();
+  const TaskId id = find(name);
+  if (!id.valid()) {
+    node.fail(missing(name));
+  }
+  return id;
 }
 
 TaskHierarchy loadTaskHierarchy(const Model& model, const std::string& path) {
@@ -352,7 +372,7 @@ TaskHierarchy parseTaskHierarchy(const Model& model, const ConfigNode& root) {
   if (tasks.size() > static_cast<std::size_t>(kMaxTasks)) {
     list.fail("at most " + std::to_string(kMaxTasks) + " tasks");
   }
-  return TaskHierarchy(model, options, limits, std::move(tasks));
+  return TaskHierarchy(model, options, limits, std::move(tasks), root.sourceName());
 }
 
 const char* toString(Recursion recursion) noexcept {

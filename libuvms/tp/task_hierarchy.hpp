@@ -11,7 +11,6 @@
 //     singular_value_threshold: 0.05    # eps of the damping rule
 //     max_damping: 0.05                 # lambda_max of the damping rule
 //     ramp_time: 1.0                    # [s] default enable/disable transition
-//     boundary_search_limit: 4          # joints at a boundary searched (2^n passes)
 //     max_running_transitions: 2        # switch commands blended at once (2^n passes)
 //   vehicle_velocity_limits: {surge: .., sway: .., heave: .., roll: .., pitch: .., yaw: ..}
 //   tasks:                              # highest priority first
@@ -20,17 +19,22 @@
 //
 // Every problem (unknown key or frame or joint, wrong type, out of range,
 // duplicate name) is a uvms::ConfigError naming file, line and key.
+//
+// Users resolve the tasks they command by name once, at construction, into
+// TaskIds (find, or require to make a missing task a load error).
 
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "libuvms/common/assert.hpp"
 #include "libuvms/config/config_node.hpp"
 #include "libuvms/model/model.hpp"
 #include "libuvms/tp/damped_pseudo_inverse.hpp"
 #include "libuvms/tp/priority_recursion.hpp"
 #include "libuvms/tp/task.hpp"
+#include "libuvms/tp/task_id.hpp"
 #include "libuvms/tp/task_transition.hpp"
 
 namespace uvms {
@@ -39,9 +43,6 @@ namespace uvms {
 struct SolverOptions {
   Recursion recursion = Recursion::kProjectedResidual;
   DampingRule damping;
-  /// Boundary candidates whose activation is searched (2^n recursion passes
-  /// at most); deeper candidates beyond this many are always applied.
-  int boundary_search_limit = 4;
   /// Transitions blended at once (2^n solutions); a command beyond this
   /// waits for a running transition to finish.
   int max_running_transitions = 2;
@@ -51,18 +52,32 @@ struct SolverOptions {
 class TaskHierarchy {
  public:
   /// Throws std::invalid_argument beyond kMaxVelocities columns or kMaxTasks
-  /// tasks, or when `velocity_limits` is not one per zeta column.
+  /// tasks, or when `velocity_limits` is not one per zeta column. `source`
+  /// (the file the tasks came from) names the hierarchy in require()'s errors.
   TaskHierarchy(const Model& model, const SolverOptions& options,
-                const VelocityVector& velocity_limits, std::vector<std::unique_ptr<Task>> tasks);
+                const VelocityVector& velocity_limits, std::vector<std::unique_ptr<Task>> tasks,
+                std::string source = "the task hierarchy");
 
   const SolverOptions& options() const noexcept { return options_; }
   int size() const noexcept { return static_cast<int>(tasks_.size()); }
-  /// The task at `priority` (0 = highest).
+  /// The task at `priority` (0 = highest), 0 <= priority < size().
   const Task& task(int priority) const noexcept {
+    UVMS_ASSERT(priority >= 0 && priority < size());
     return *tasks_[static_cast<std::size_t>(priority)];
   }
-  /// Priority of the task called `name`, or -1.
-  int find(std::string_view name) const noexcept;
+  /// The task `id` names (a valid id of this hierarchy).
+  const Task& task(TaskId id) const noexcept { return task(id.priority()); }
+  /// The task called `name`; an invalid TaskId when there is none.
+  TaskId find(std::string_view name) const noexcept;
+  /// The task called `name`; throws ConfigError "<where>: no task '<name>'
+  /// in <source> (tasks: ...)" when there is none. For names a program
+  /// needs: resolved when it is built, so a renamed task fails at load.
+  TaskId require(std::string_view name, std::string_view where) const;
+  /// The task named by the string value of `node`; throws ConfigError with
+  /// the node's file, line and key when there is none.
+  TaskId require(const ConfigNode& node) const;
+  /// The file the tasks came from (or the constructor's `source`).
+  const std::string& source() const noexcept { return source_; }
   /// |zeta_i| limit per zeta column: vehicle from the YAML, joints from the
   /// model; +inf for vehicle DOFs the solver does not control.
   const VelocityVector& velocityLimits() const noexcept { return velocity_limits_; }
@@ -71,10 +86,14 @@ class TaskHierarchy {
   int nv() const noexcept { return static_cast<int>(controlled_.size()); }
 
  private:
+  /// "no task '<name>' in <source> (tasks: ...)".
+  std::string missing(std::string_view name) const;
+
   SolverOptions options_;
   VelocityVector velocity_limits_;
   std::vector<bool> controlled_;
   std::vector<std::unique_ptr<Task>> tasks_;
+  std::string source_;
 };
 
 /// Reads a hierarchy file for `model`; throws uvms::ConfigError.

@@ -1,7 +1,6 @@
 #include "libuvms/tp/task_priority_solver.hpp"
 
 #include <algorithm>
-#include <bitset>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -17,10 +16,6 @@ const JointLimitTask& asSetTask(const Task& task) noexcept {
 
 bool isSetTask(const Task& task) noexcept {
   return task.type() == TaskType::kJointLimits;
-}
-
-int popcount(unsigned mask) noexcept {
-  return static_cast<int>(std::bitset<32>(mask).count());
 }
 
 std::uint64_t enabledAtStart(const TaskHierarchy& hierarchy) noexcept {
@@ -80,69 +75,67 @@ TaskPrioritySolver::TaskPrioritySolver(const Model& model, const TaskHierarchy& 
   solution_.setZero(model.nv);
 }
 
-const TaskReport* TaskPrioritySolver::report(std::string_view name) const noexcept {
-  const int index = hierarchy_.find(name);
-  return index < 0 ? nullptr : &tasks_[static_cast<std::size_t>(index)].report;
+TaskPrioritySolver::Runtime* TaskPrioritySolver::runtime(TaskId task) noexcept {
+  if (!task.valid() || task.priority() >= hierarchy_.size()) {
+    return nullptr;
+  }
+  return &tasks_[static_cast<std::size_t>(task.priority())];
 }
 
-CommandResult TaskPrioritySolver::setEnabled(std::string_view task, bool enabled) noexcept {
-  const int index = hierarchy_.find(task);
-  if (index < 0) {
+CommandResult TaskPrioritySolver::setEnabled(TaskId task, bool enabled) noexcept {
+  Runtime* runtime = this->runtime(task);
+  if (runtime == nullptr) {
     return CommandResult::kUnknownTask;
   }
-  Runtime& runtime = tasks_[static_cast<std::size_t>(index)];
+  const int index = task.priority();
   if (!enabled && transitions_.target(index)) {
-    runtime.forget_when_off = true;
+    runtime->forget_when_off = true;
   }
   if (enabled) {
-    runtime.forget_when_off = false;
+    runtime->forget_when_off = false;
   }
   transitions_.request(index, enabled);
-  runtime.report.enabled = enabled;
+  runtime->report.enabled = enabled;
   return CommandResult::kOk;
 }
 
-CommandResult TaskPrioritySolver::setSetpoint(std::string_view task,
-                                              const Eigen::Isometry3d& pose) noexcept {
-  const int index = hierarchy_.find(task);
-  if (index < 0) {
+CommandResult TaskPrioritySolver::setSetpoint(TaskId task, const Eigen::Isometry3d& pose) noexcept {
+  Runtime* runtime = this->runtime(task);
+  if (runtime == nullptr) {
     return CommandResult::kUnknownTask;
   }
-  Runtime& runtime = tasks_[static_cast<std::size_t>(index)];
-  const CommandResult result = hierarchy_.task(index).setPose(pose, runtime.setpoint);
+  const CommandResult result = hierarchy_.task(task).setPose(pose, runtime->setpoint);
   if (result == CommandResult::kOk) {
-    runtime.forget_when_off = false;
+    runtime->forget_when_off = false;
   }
   return result;
 }
 
 CommandResult TaskPrioritySolver::setSetpoint(
-    std::string_view task, const Eigen::Ref<const Eigen::VectorXd>& value) noexcept {
-  const int index = hierarchy_.find(task);
-  if (index < 0) {
+    TaskId task, const Eigen::Ref<const Eigen::VectorXd>& value) noexcept {
+  Runtime* runtime = this->runtime(task);
+  if (runtime == nullptr) {
     return CommandResult::kUnknownTask;
   }
-  Runtime& runtime = tasks_[static_cast<std::size_t>(index)];
-  const CommandResult result = hierarchy_.task(index).setVector(value, runtime.setpoint);
+  const CommandResult result = hierarchy_.task(task).setVector(value, runtime->setpoint);
   if (result == CommandResult::kOk) {
-    runtime.forget_when_off = false;
+    runtime->forget_when_off = false;
   }
   return result;
 }
 
-CommandResult TaskPrioritySolver::setSetpoint(std::string_view task, double value) noexcept {
+CommandResult TaskPrioritySolver::setSetpoint(TaskId task, double value) noexcept {
   const Eigen::Matrix<double, 1, 1> vector(value);
   return setSetpoint(task, Eigen::Ref<const Eigen::VectorXd>(vector));
 }
 
 CommandResult TaskPrioritySolver::setFeedForward(
-    std::string_view task, const Eigen::Ref<const Eigen::VectorXd>& value) noexcept {
-  const int index = hierarchy_.find(task);
-  if (index < 0) {
+    TaskId task, const Eigen::Ref<const Eigen::VectorXd>& value) noexcept {
+  Runtime* runtime = this->runtime(task);
+  if (runtime == nullptr) {
     return CommandResult::kUnknownTask;
   }
-  return hierarchy_.task(index).setFeedForward(value,
-                                               tasks_[static_cast<std::size_t>(index)].setpoint);
+  return hierarchy_.task(task).setFeedForward(value, runtime->setpoint);
 }
 
 void TaskPrioritySolver::completeTransitions() noexcept {
@@ -152,30 +145,42 @@ void TaskPrioritySolver::completeTransitions() noexcept {
   }
 }
 
+int TaskPrioritySolver::rowsInPass(int task) const noexcept {
+  const Task& definition = hierarchy_.task(task);
+  if (!isSetTask(definition)) {
+    return definition.dimension();
+  }
+  const Runtime& runtime = tasks_[static_cast<std::size_t>(task)];
+  return static_cast<int>(std::count(runtime.pass_applied.begin(),
+                                     runtime.pass_applied.begin() + definition.dimension(), true));
+}
+
 void TaskPrioritySolver::runPass(std::uint64_t enabled, bool dominant) noexcept {
   const SolverOptions& options = hierarchy_.options();
+  int last = -1;
+  for (int i = 0; i < hierarchy_.size(); ++i) {
+    if (((enabled >> i) & 1U) != 0 && rowsInPass(i) > 0) {
+      last = i;
+    }
+  }
   recursion_.reset();
   for (int i = 0; i < hierarchy_.size(); ++i) {
     Runtime& runtime = tasks_[static_cast<std::size_t>(i)];
     if (dominant) {
       runtime.report.conditioning = Conditioning{};
     }
-    if (((enabled >> i) & 1U) == 0) {
+    const int rows = rowsInPass(i);
+    if (((enabled >> i) & 1U) == 0 || rows == 0) {
       continue;
     }
+    // Nothing below the lowest task reads its null-space projector.
+    const Projector projector = i == last ? Projector::kSkip : Projector::kUpdate;
     const TaskEvaluation& evaluation = runtime.evaluation;
     Conditioning conditioning;
     if (!isSetTask(hierarchy_.task(i))) {
       conditioning = recursion_.addTask(evaluation.jacobian, evaluation.sigma_dot_ref,
-                                        options.recursion, options.damping);
+                                        options.recursion, options.damping, projector);
     } else {
-      int rows = 0;
-      for (int r = 0; r < hierarchy_.task(i).dimension(); ++r) {
-        rows += runtime.pass_applied[static_cast<std::size_t>(r)] ? 1 : 0;
-      }
-      if (rows == 0) {
-        continue;
-      }
       set_rows_.resize(rows, model_.nv);
       set_reference_.resize(rows);
       int row = 0;
@@ -186,8 +191,8 @@ void TaskPrioritySolver::runPass(std::uint64_t enabled, bool dominant) noexcept 
           ++row;
         }
       }
-      conditioning =
-          recursion_.addTask(set_rows_, set_reference_, options.recursion, options.damping);
+      conditioning = recursion_.addTask(set_rows_, set_reference_, options.recursion,
+                                        options.damping, projector);
     }
     if (dominant) {
       runtime.report.conditioning = conditioning;
@@ -215,24 +220,25 @@ void TaskPrioritySolver::blendPasses() noexcept {
   }
 }
 
-bool TaskPrioritySolver::leftOutRowsRelease(int forced, int free, unsigned mask) const noexcept {
-  for (int j = 0; j < free; ++j) {
-    if ((mask >> j) & 1U) {
-      continue;
-    }
-    const Candidate& candidate = candidates_[static_cast<std::size_t>(forced + j)];
-    const Runtime& runtime = tasks_[static_cast<std::size_t>(candidate.task)];
-    if (!asSetTask(hierarchy_.task(candidate.task))
-             .releases(candidate.row, model_, runtime.limits, solution_)) {
-      return false;
+bool TaskPrioritySolver::activateEscapingRows() noexcept {
+  bool entered = false;
+  for (const Candidate& candidate : candidates_) {
+    Runtime& runtime = tasks_[static_cast<std::size_t>(candidate.task)];
+    bool& applied = runtime.pass_applied[static_cast<std::size_t>(candidate.row)];
+    if (!applied && !asSetTask(hierarchy_.task(candidate.task))
+                         .releases(candidate.row, model_, runtime.limits, solution_)) {
+      applied = true;
+      entered = true;
     }
   }
-  return true;
+  return entered;
 }
 
 SolveStatus TaskPrioritySolver::solve(const Data& kinematics,
                                       const Eigen::Matrix<double, 6, 1>& vehicle_velocity,
                                       double now) noexcept {
+  UVMS_ASSERT(kinematics.q.size() == model_.nq);
+  UVMS_ASSERT(kinematics.oMf.size() == model_.frames.size());
   if (!std::isfinite(now) || !kinematics.q.allFinite() || !kinematics.oMf[0].matrix().allFinite() ||
       !vehicle_velocity.allFinite()) {
     zeta_.setZero();
@@ -275,39 +281,21 @@ SolveStatus TaskPrioritySolver::solve(const Data& kinematics,
       if (runtime.report.weight > 0.0) {
         for (int r = 0; r < task.dimension(); ++r) {
           if (runtime.limits.side[static_cast<std::size_t>(r)] != LimitSide::kNone) {
-            candidates_.push_back({i, r, set_task.depth(r, context)});
+            candidates_.push_back({i, r});
           }
         }
       }
     }
   }
 
-  // Deepest candidates first: those beyond the search limit are always applied.
-  std::sort(candidates_.begin(), candidates_.end(),
-            [](const Candidate& a, const Candidate& b) { return a.depth > b.depth; });
-  const int count = static_cast<int>(candidates_.size());
-  const int free = std::min(count, hierarchy_.options().boundary_search_limit);
-  const int forced = count - free;
+  // Joint-limit activation: solve with no boundary row applied, let in every
+  // candidate the solution does not move back inside its band, solve again,
+  // until the solution releases every candidate left out. Rows only enter,
+  // so a tick costs at most one pass per candidate, plus one.
   passes_ = 0;
-  bool found = false;
-  // Combinations of the free candidates in order of increasing size: the
-  // first whose solution moves every left-out joint back inside wins. The
-  // last one (all applied) always does.
-  for (int size = 0; size <= free && !found; ++size) {
-    for (unsigned mask = 0; mask < (1U << free) && !found; ++mask) {
-      if (popcount(mask) != size) {
-        continue;
-      }
-      for (int j = 0; j < count; ++j) {
-        const Candidate& c = candidates_[static_cast<std::size_t>(j)];
-        const bool applied = j < forced || ((mask >> (j - forced)) & 1U);
-        tasks_[static_cast<std::size_t>(c.task)].pass_applied[static_cast<std::size_t>(c.row)] =
-            applied;
-      }
-      blendPasses();
-      found = leftOutRowsRelease(forced, free, mask);
-    }
-  }
+  do {
+    blendPasses();
+  } while (activateEscapingRows());
   zeta_ = solution_;
   writeReports();
   return status_;

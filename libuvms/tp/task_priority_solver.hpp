@@ -9,13 +9,14 @@
 //     given between two ticks counts from the earlier one);
 //  2. evaluates every task at the current kinematics (J, error,
 //     sigma_dot_ref; disabled tasks too, so their errors are reported);
-//  3. finds the joints at a boundary of a set task and searches which of
-//     them enter the hierarchy (joint_limit_task.hpp): combinations in order
-//     of increasing size, the first whose solution moves every left-out
-//     joint back inside wins (Moe et al. 2016). Only boundary joints are
-//     enumerated, at most SolverOptions::boundary_search_limit of them (the
-//     deepest beyond that are always applied), so a tick costs at most
-//     2^limit recursion passes;
+//  3. finds the joints at a boundary of a set task (joint_limit_task.hpp) and
+//     activates them as an active set: the hierarchy is solved with no
+//     boundary row applied, every boundary joint the solution does not move
+//     back inside enters, and the hierarchy is solved again, until the
+//     solution moves every joint left out back inside (the set-based tasks
+//     of Moe et al. 2016, activated greedily instead of by searching the 2^n
+//     combinations). Rows only enter within a tick, so it costs at most one
+//     recursion pass per boundary joint, plus one;
 //  4. for each hierarchy of the transition blend (one when no transition
 //     runs), runs the recursion (priority_recursion.hpp) with uncontrolled
 //     vehicle DOFs as zero columns and scales its solution into the velocity
@@ -23,11 +24,12 @@
 //     weighted sum of these solutions.
 //
 // A tick therefore costs one recursion pass normally, and at most
-// 2^boundary_search_limit x 2^max_running_transitions passes.
+// (boundary joints + 1) x 2^max_running_transitions passes.
 //
 // Runtime commands (setEnabled, setSetpoint, setFeedForward) address tasks
-// by name, are meant to be called between ticks (the mission does so at
-// 10 Hz), and neither allocate nor throw: they return a CommandResult.
+// by TaskId (resolved from the name once: TaskHierarchy::find/require), are
+// meant to be called between ticks (the mission does so at 10 Hz), and
+// neither allocate nor throw: they return a CommandResult.
 // Setpoints are NED poses/positions, headings [rad], body velocities or joint
 // positions, depending on the task. A task enabled without a setpoint holds
 // the value it has on the first tick it is enabled; a disabled task forgets
@@ -38,11 +40,12 @@
 // The solver keeps references to the Model and the TaskHierarchy: both must
 // outlive it.
 
-#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "libuvms/common/assert.hpp"
+#include "libuvms/common/nodiscard.hpp"
 #include "libuvms/model/data.hpp"
 #include "libuvms/model/model.hpp"
 #include "libuvms/tp/joint_limit_task.hpp"
@@ -76,7 +79,7 @@ struct TaskReport {
 };
 
 /// Outcome of a tick.
-enum class SolveStatus {
+enum class UVMS_NODISCARD SolveStatus {
   kOk,
   kNonFiniteInput,  ///< q, vehicle pose, vehicle velocity or time not finite: zeta = 0
 };
@@ -91,18 +94,19 @@ class TaskPrioritySolver {
 
   /// Enables or disables a task: a transition over its ramp_time from the
   /// next tick (task_transition.hpp).
-  CommandResult setEnabled(std::string_view task, bool enabled) noexcept;
+  [[nodiscard]] CommandResult setEnabled(TaskId task, bool enabled) noexcept;
   /// Pose setpoint (NED) of a pose task (position-only tasks use its translation).
-  CommandResult setSetpoint(std::string_view task, const Eigen::Isometry3d& pose) noexcept;
+  [[nodiscard]] CommandResult setSetpoint(TaskId task, const Eigen::Isometry3d& pose) noexcept;
   /// Vector setpoint: position [3] of a position-only pose task, heading [1],
   /// body velocities of a vehicle_velocity task, joint positions.
-  CommandResult setSetpoint(std::string_view task,
-                            const Eigen::Ref<const Eigen::VectorXd>& value) noexcept;
+  [[nodiscard]] CommandResult setSetpoint(TaskId task,
+                                          const Eigen::Ref<const Eigen::VectorXd>& value) noexcept;
   /// Heading setpoint [rad] (a 1-vector setpoint).
-  CommandResult setSetpoint(std::string_view task, double value) noexcept;
-  /// Feed-forward sigma_dot_ff of a task (size: its dimension).
-  CommandResult setFeedForward(std::string_view task,
-                               const Eigen::Ref<const Eigen::VectorXd>& value) noexcept;
+  [[nodiscard]] CommandResult setSetpoint(TaskId task, double value) noexcept;
+  /// Feed-forward sigma_dot_ff of a task (size: its dimension; a
+  /// vehicle_velocity task's rows are its DOFs, VehicleVelocityTask::rowsOf).
+  [[nodiscard]] CommandResult setFeedForward(
+      TaskId task, const Eigen::Ref<const Eigen::VectorXd>& value) noexcept;
   /// Ends every transition, pending commands included, at once (start-up,
   /// offline tools).
   void completeTransitions() noexcept;
@@ -110,8 +114,9 @@ class TaskPrioritySolver {
   /// One control tick. `kinematics` holds forwardKinematics of the current
   /// vehicle pose and q; `vehicle_velocity` is the measured body twist
   /// [v; w]; `now` [s] comes from the injected clock. Allocation-free.
-  SolveStatus solve(const Data& kinematics, const Eigen::Matrix<double, 6, 1>& vehicle_velocity,
-                    double now) noexcept;
+  [[nodiscard]] SolveStatus solve(const Data& kinematics,
+                                  const Eigen::Matrix<double, 6, 1>& vehicle_velocity,
+                                  double now) noexcept;
 
   /// zeta of the last tick (nv): vehicle body twist then arm joint velocities.
   const Eigen::VectorXd& zeta() const noexcept { return zeta_; }
@@ -121,12 +126,11 @@ class TaskPrioritySolver {
   /// searched or transitions were running).
   int passes() const noexcept { return passes_; }
   SolveStatus status() const noexcept { return status_; }
-  /// Report of the task at `priority`.
-  const TaskReport& report(int priority) const noexcept {
-    return tasks_[static_cast<std::size_t>(priority)].report;
+  /// Report of the task `id` names (a valid id of the hierarchy).
+  const TaskReport& report(TaskId id) const noexcept {
+    UVMS_ASSERT(id.valid() && id.priority() < hierarchy_.size());
+    return tasks_[static_cast<std::size_t>(id.priority())].report;
   }
-  /// Report of the task called `name`, or nullptr.
-  const TaskReport* report(std::string_view name) const noexcept;
   const TaskHierarchy& hierarchy() const noexcept { return hierarchy_; }
 
  private:
@@ -142,12 +146,17 @@ class TaskPrioritySolver {
   struct Candidate {
     int task = 0;
     int row = 0;
-    double depth = 0.0;
   };
 
+  /// The runtime of `task`, or nullptr when it names no task.
+  Runtime* runtime(TaskId task) noexcept;
+  /// Rows `task` adds to the recursion in this pass (set tasks: applied rows).
+  int rowsInPass(int task) const noexcept;
   void runPass(std::uint64_t enabled, bool dominant) noexcept;
   void blendPasses() noexcept;
-  bool leftOutRowsRelease(int forced, int free, unsigned mask) const noexcept;
+  /// Applies every left-out candidate the last solution does not release;
+  /// false when there was none.
+  bool activateEscapingRows() noexcept;
   void writeReports() noexcept;
 
   const Model& model_;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 namespace {
 
@@ -21,6 +23,7 @@ TransitionSet::TransitionSet(std::uint64_t enabled, int max_running) noexcept
 }
 
 void TransitionSet::request(int task, bool enabled) noexcept {
+  UVMS_ASSERT(task >= 0 && task < kMaxTasks);
   const std::uint64_t bit = std::uint64_t{1} << task;
   pending_mask_ |= bit;
   pending_values_ = enabled ? pending_values_ | bit : pending_values_ & ~bit;
@@ -36,6 +39,7 @@ std::uint64_t TransitionSet::effectiveTarget() const noexcept {
 }
 
 bool TransitionSet::target(int task) const noexcept {
+  UVMS_ASSERT(task >= 0 && task < kMaxTasks);
   const std::uint64_t enabled = apply(effectiveTarget(), pending_mask_, pending_values_);
   return (enabled >> task) & 1U;
 }

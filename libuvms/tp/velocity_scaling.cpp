@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "libuvms/common/assert.hpp"
+
 namespace uvms {
 
 double scaleIntoLimits(VelocityVector& zeta, const VelocityVector& limits) noexcept {
+  UVMS_ASSERT(zeta.size() == limits.size());
   double scale = 1.0;
   for (Eigen::Index i = 0; i < zeta.size(); ++i) {
     const double magnitude = std::abs(zeta[i]);

@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 
+#include "libuvms/common/nodiscard.hpp"
 #include "libuvms/model/model.hpp"
 #include "libuvms/vehicle/thruster_layout.hpp"
 #include "libuvms/vehicle/vehicle_dofs.hpp"
@@ -32,7 +33,7 @@
 namespace uvms {
 
 /// How an allocation went.
-enum class AllocationStatus {
+enum class UVMS_NODISCARD AllocationStatus {
   kOk,              ///< the request is produced as reproducible, within every limit
   kSaturated,       ///< scaled down (same direction) to respect the thruster limits
   kInvalidRequest,  ///< non-finite request: all thrusts zero
@@ -67,7 +68,8 @@ class ThrustAllocator {
 
   /// Allocates `wrench` ([F; tau] about base_link) into `result`.
   /// Allocation-free; returns result.status.
-  AllocationStatus allocate(const Vector6d& wrench, Allocation& result) const noexcept;
+  [[nodiscard]] AllocationStatus allocate(const Vector6d& wrench,
+                                          Allocation& result) const noexcept;
 
   /// The part of `wrench` the thrusters can reproduce when no limit binds:
   /// B A w (equal to w on the allocated DOFs when the rows have full rank).

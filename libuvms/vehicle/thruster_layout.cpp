@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "libuvms/common/assert.hpp"
 #include "libuvms/config/config_node.hpp"
 
 namespace uvms {
@@ -83,6 +84,8 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> thrusterConfigurationMatrix(const Thrus
 void thrustToSetpoints(const ThrusterLayout& layout,
                        const Eigen::Ref<const Eigen::VectorXd>& thrust,
                        Eigen::Ref<Eigen::VectorXd> setpoints) noexcept {
+  UVMS_ASSERT(thrust.size() == setpoints.size());
+  UVMS_ASSERT(static_cast<std::size_t>(thrust.size()) == layout.thrusters.size());
   for (Eigen::Index i = 0; i < thrust.size(); ++i) {
     setpoints[i] =
         layout.thrusters[static_cast<std::size_t>(i)].polynomial.setpointForThrust(thrust[i]);

@@ -24,6 +24,7 @@
 #include <array>
 #include <string>
 
+#include "libuvms/common/nodiscard.hpp"
 #include "libuvms/model/model.hpp"
 #include "libuvms/vehicle/vehicle_dofs.hpp"
 
@@ -56,7 +57,7 @@ VehicleControllerConfig loadVehicleControllerConfig(const ConfigNode& root);
 
 /// What went wrong in a tick; on anything but kOk the wrench is zero and the
 /// controller state is left as it was.
-enum class VehicleControlStatus {
+enum class UVMS_NODISCARD VehicleControlStatus {
   kOk,
   kInvalidSetpoint,       ///< non-finite velocity setpoint
   kInvalidMeasurement,    ///< non-finite measured velocity
@@ -88,7 +89,7 @@ class VehicleController {
   const std::array<bool, kVehicleDofs>& velocityControl() const noexcept { return enabled_; }
 
   /// One step of `dt` seconds. Allocation-free; the result is wrench().
-  VehicleControlStatus update(const VehicleControlInput& input, double dt) noexcept;
+  [[nodiscard]] VehicleControlStatus update(const VehicleControlInput& input, double dt) noexcept;
 
   /// Body wrench to allocate [N, N m]: mode output + feed-forward.
   const Vector6d& wrench() const noexcept { return wrench_; }

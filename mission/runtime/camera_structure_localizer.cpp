@@ -22,9 +22,9 @@ CameraStructureLocalizer::CameraStructureLocalizer(const LocalizerConfig& config
       map_(config.marker_map, config.camera.model.body_T_camera),
       history_(kPoseHistoryCapacity, kPoseHistoryMaxGap) {}
 
-void CameraStructureLocalizer::recordPose(double stamp,
+bool CameraStructureLocalizer::recordPose(double stamp,
                                           const Eigen::Isometry3d& world_T_body) noexcept {
-  history_.push(stamp, world_T_body);
+  return history_.push(stamp, world_T_body);
 }
 
 void CameraStructureLocalizer::start(double now) {

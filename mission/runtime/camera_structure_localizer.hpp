@@ -41,7 +41,9 @@ class CameraStructureLocalizer final : public StructureLocalizer {
 
   /// Records the vehicle pose at `stamp` [s] (every control tick), so that
   /// images are placed with the pose of their exposure. Allocation-free.
-  void recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept;
+  /// False when the pose was refused (PoseHistory::push: not finite, not a
+  /// rotation, or not after the previous stamp).
+  [[nodiscard]] bool recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept;
 
   void start(double now) override;
   Progress poll(double now, StructureFix& fix) override;

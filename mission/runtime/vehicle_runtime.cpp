@@ -7,18 +7,27 @@
 #include "libuvms/control/joint_position_controller.hpp"
 #include "libuvms/force/force_config.hpp"
 #include "libuvms/kinematics/forward_kinematics.hpp"
+#include "libuvms/tp/heading_task.hpp"
+#include "libuvms/tp/vehicle_velocity_task.hpp"
 
 namespace uvms::mission {
 namespace {
 
-constexpr const char* kCompliantTask = "bravo_ee_compliant_pose";
-constexpr const char* kProbeTask = "bravo_ee_pose";
+constexpr const char* kWhere = "vehicle runtime";
 // ArmId indexes this; "<arm>_trajectory" and "<arm>_velocity" are its controllers.
 constexpr std::array<const char*, 2> kArms = {"eca", "bravo"};
 
 CommandOutcome outcome(CommandResult result) {
   return result == CommandResult::kOk ? CommandOutcome::accepted()
                                       : CommandOutcome::refused(toString(result));
+}
+
+// A command the runtime itself sends at start-up must be taken.
+void expectOk(CommandResult result, const TaskHierarchy& hierarchy, uvms::TaskId task) {
+  if (result != CommandResult::kOk) {
+    throw std::invalid_argument(std::string(kWhere) + ": task '" + hierarchy.task(task).name() +
+                                "' refused the command: " + toString(result));
+  }
 }
 
 bool allFinite(const drivers::NavigationSample& nav) {
@@ -52,6 +61,10 @@ VehicleRuntime::VehicleRuntime(const RuntimeConfig& config, const VehicleDevices
       data_(model_),
       hierarchy_(parseTaskHierarchy(model_, config.task_priority)),
       solver_(model_, hierarchy_),
+      position_task_(hierarchy_.require("auv_position", kWhere)),
+      heading_task_(hierarchy_.require("auv_heading", kWhere)),
+      probe_task_(hierarchy_.require("bravo_ee_pose", kWhere)),
+      compliant_task_(hierarchy_.require("bravo_ee_compliant_pose", kWhere)),
       controllers_(model_, hardware_),
       contact_(model_, ForceConfig::fromConfig(config.force)),
       vehicle_controller_(loadVehicleControllerConfig(config.vehicle_controller)),
@@ -102,8 +115,9 @@ void VehicleRuntime::start(double now) {
   piston_command_[0] = state_.q[piston_q_];
   // Hold station: the vehicle position and heading tasks start at the pose
   // the vehicle has, the arms at their current joints.
-  solver_.setSetpoint("auv_position", state_.vehicle_pose);
-  solver_.setSetpoint("auv_heading", state_.vehicle_pose);
+  expectOk(solver_.setSetpoint(position_task_, state_.vehicle_pose), hierarchy_, position_task_);
+  expectOk(solver_.setSetpoint(heading_task_, heading(state_.vehicle_pose.linear())), hierarchy_,
+           heading_task_);
   solver_.completeTransitions();
 }
 
@@ -173,8 +187,14 @@ void VehicleRuntime::controlTick(double now) noexcept {
     // The compliant frame's own velocity as feed-forward: without it the
     // force loop is stable only while TP gain * k_env / K_S * dt < 2
     // (libuvms/force/adaptive_admittance.hpp), which stiff steel violates.
-    solver_.setSetpoint(kCompliantTask, contact.admittance.compliant_pose);
-    solver_.setFeedForward(kCompliantTask, contact.admittance.compliant_velocity);
+    if (solver_.setSetpoint(compliant_task_, contact.admittance.compliant_pose) !=
+            CommandResult::kOk ||
+        solver_.setFeedForward(compliant_task_, contact.admittance.compliant_velocity) !=
+            CommandResult::kOk) {
+      state_.status = TickStatus::kSolverFault;
+      holdCommands();
+      return;
+    }
   }
 
   if (solver_.solve(data_, state_.vehicle_velocity, now) != SolveStatus::kOk) {
@@ -184,7 +204,11 @@ void VehicleRuntime::controlTick(double now) noexcept {
   }
   state_.zeta = solver_.zeta();
   for (JointGroupVelocityController* controller : velocity_controllers_) {
-    controller->setCommandFromZeta(state_.zeta);
+    if (!controller->setCommandFromZeta(state_.zeta)) {
+      state_.status = TickStatus::kSolverFault;
+      holdCommands();
+      return;
+    }
   }
   controllers_.update(now, dt_);
 
@@ -194,8 +218,15 @@ void VehicleRuntime::controlTick(double now) noexcept {
   state_.feedforward_wrench = touching_ ? Eigen::Matrix<double, 6, 1>(contact.feedforward)
                                         : Eigen::Matrix<double, 6, 1>::Zero();
   input.feedforward_wrench = state_.feedforward_wrench;
-  vehicle_controller_.update(input, dt_);
-  allocator_.allocate(vehicle_controller_.wrench(), allocation_);
+  const AllocationStatus allocated =
+      vehicle_controller_.update(input, dt_) == VehicleControlStatus::kOk
+          ? allocator_.allocate(vehicle_controller_.wrench(), allocation_)
+          : AllocationStatus::kInvalidRequest;
+  if (allocated != AllocationStatus::kOk && allocated != AllocationStatus::kSaturated) {
+    state_.status = TickStatus::kSolverFault;
+    holdCommands();
+    return;
+  }
   state_.body_wrench = allocation_.achieved;
   thrustToSetpoints(layout_, allocation_.thrust, state_.thruster_setpoints);
   state_.touching = touching_;
@@ -241,35 +272,32 @@ void VehicleRuntime::stop() noexcept {
 }
 
 std::optional<TaskId> VehicleRuntime::findTask(std::string_view name) const {
-  const int priority = hierarchy_.find(name);
-  return priority < 0 ? std::nullopt : std::optional<TaskId>(TaskId{priority});
+  const uvms::TaskId task = hierarchy_.find(name);
+  return task.valid() ? std::optional<TaskId>(TaskId{task.priority()}) : std::nullopt;
 }
 
 CommandOutcome VehicleRuntime::setTaskEnabled(TaskId task, bool enabled) {
-  return outcome(solver_.setEnabled(taskName(task), enabled));
+  return outcome(solver_.setEnabled(uvms::TaskId(task.index), enabled));
 }
 
 CommandOutcome VehicleRuntime::setTaskTarget(TaskId task, const Eigen::Isometry3d& target) {
-  return outcome(solver_.setSetpoint(taskName(task), target));
+  return outcome(solver_.setSetpoint(uvms::TaskId(task.index), target));
 }
 
 CommandOutcome VehicleRuntime::setVelocityFeedForward(TaskId task, const BodyTwist& twist) {
-  velocity_feedforward_ = twist;
-  // The velocity task's rows are its controlled DOFs (surge, sway, heave, yaw).
-  const int rows = hierarchy_.task(task.index).dimension();
-  Eigen::VectorXd feedforward(rows);
-  const int dofs[] = {kSurge, kSway, kHeave, kYaw};
-  for (int r = 0; r < rows && r < 4; ++r) {
-    feedforward[r] = twist[dofs[r]];
+  const uvms::TaskId id(task.index);
+  if (hierarchy_.task(id).type() != TaskType::kVehicleVelocity) {
+    return CommandOutcome::refused("task '" + hierarchy_.task(id).name() +
+                                   "' is not a vehicle_velocity task");
   }
-  // A vehicle_velocity task's setpoint is its feed-forward (it refuses
-  // setFeedForward: vehicle_velocity_task.hpp).
-  return outcome(solver_.setSetpoint(taskName(task), feedforward));
+  // The task's rows are its configured DOFs (surge, sway, heave, yaw by default).
+  const auto& velocity = static_cast<const VehicleVelocityTask&>(hierarchy_.task(id));
+  return outcome(solver_.setFeedForward(id, velocity.rowsOf(twist)));
 }
 
 TaskTracking VehicleRuntime::taskTracking(TaskId task) const {
   TaskTracking out;
-  const uvms::TaskReport& report = solver_.report(task.index);
+  const uvms::TaskReport& report = solver_.report(uvms::TaskId(task.index));
   out.enabled = report.enabled;
   out.within_tolerance = report.within_tolerance;
   const Task& definition = hierarchy_.task(task.index);
@@ -417,8 +445,8 @@ CommandOutcome VehicleRuntime::beginContact(const Eigen::Isometry3d& target, dou
   contact_.startTouch(desired);
   touching_ = true;
   for (const CommandResult result :
-       {solver_.setSetpoint(kCompliantTask, target), solver_.setEnabled(kProbeTask, false),
-        solver_.setEnabled(kCompliantTask, true)}) {
+       {solver_.setSetpoint(compliant_task_, target), solver_.setEnabled(probe_task_, false),
+        solver_.setEnabled(compliant_task_, true)}) {
     if (result != CommandResult::kOk) {
       return outcome(result);
     }
@@ -446,8 +474,8 @@ ContactReport VehicleRuntime::contactReport() const {
 CommandOutcome VehicleRuntime::endContact() {
   touching_ = false;
   for (const CommandResult result :
-       {solver_.setSetpoint(kProbeTask, data_.oMf[model_.roleFrame("probe_tip")]),
-        solver_.setEnabled(kCompliantTask, false), solver_.setEnabled(kProbeTask, true)}) {
+       {solver_.setSetpoint(probe_task_, data_.oMf[model_.roleFrame("probe_tip")]),
+        solver_.setEnabled(compliant_task_, false), solver_.setEnabled(probe_task_, true)}) {
     if (result != CommandResult::kOk) {
       return outcome(result);
     }

@@ -147,7 +147,6 @@ class VehicleRuntime final : public TaskInterface,
   void readDevices(double now) noexcept;
   void writeCommands() noexcept;
   void holdCommands() noexcept;
-  const std::string& taskName(TaskId task) const { return hierarchy_.task(task.index).name(); }
   const JointTrajectoryController* trajectoryController(ArmId arm) const;
 
   RuntimeConfig config_;
@@ -159,6 +158,8 @@ class VehicleRuntime final : public TaskInterface,
   Data data_;
   TaskHierarchy hierarchy_;
   TaskPrioritySolver solver_;
+  // The tasks the runtime itself commands, resolved at construction.
+  uvms::TaskId position_task_, heading_task_, probe_task_, compliant_task_;
   HardwareInterface hardware_;
   ControllerManager controllers_;
   std::map<std::string, JointTrajectory, std::less<>> trajectories_;
@@ -181,7 +182,6 @@ class VehicleRuntime final : public TaskInterface,
   double desired_force_ = 0.0;
   bool touching_ = false;
   double settled_time_ = 0.0;  // [s] force within tolerance at every tick of the touch
-  Eigen::Matrix<double, 6, 1> velocity_feedforward_ = Eigen::Matrix<double, 6, 1>::Zero();
 
   double previous_surge_ = 0.0;
   bool has_previous_surge_ = false;

@@ -4,7 +4,9 @@
 function(uvms_target_warnings target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual
-    -Wcast-align -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+    -Wcast-align -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+    # A dropped [[nodiscard]] status or result is an error in every build.
+    -Werror=unused-result)
   if(UVMS_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

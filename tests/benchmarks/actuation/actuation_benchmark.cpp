@@ -5,6 +5,7 @@
 // manager. Inputs change every iteration so nothing is constant-folded.
 
 #include <cmath>
+#include <stdexcept>
 
 #include <benchmark/benchmark.h>
 
@@ -55,21 +56,27 @@ struct Arms {
       hardware.setState(hardware.findJoint(unfold.joint_names[static_cast<std::size_t>(j)]),
                         unfold.points.front().positions[j], 0.0, 0.0);
     }
-    manager.switchControllers({"bravo_trajectory", "eca_velocity", "eca_piston_position"}, {}, now);
+    const uvms::SwitchResult switched = manager.switchControllers(
+        {"bravo_trajectory", "eca_velocity", "eca_piston_position"}, {}, now);
+    if (!switched) {
+      throw std::logic_error("bench_actuation: " + switched.error);
+    }
     jtc = &manager.get<uvms::JointTrajectoryController>("bravo_trajectory");
     eca = &manager.get<uvms::JointGroupVelocityController>("eca_velocity");
     piston = &manager.get<uvms::JointPositionController>("eca_piston_position");
     zeta = Eigen::VectorXd::Zero(model.nv);
-    jtc->follow(unfold, now);
+    if (jtc->follow(unfold, now) != uvms::FollowResult::kAccepted) {
+      throw std::logic_error("bench_actuation: bravo_unfold refused");
+    }
   }
 
   void tick() noexcept {
-    if (now > jtc->endTime()) {
-      jtc->follow(unfold, now);
+    if (now > jtc->endTime() && jtc->follow(unfold, now) != uvms::FollowResult::kAccepted) {
+      ++refused;
     }
     zeta[7] = 0.1 * std::sin(now);
-    eca->setCommandFromZeta(zeta);
-    piston->setSetpoint(0.04 + 0.03 * std::sin(now));
+    refused += eca->setCommandFromZeta(zeta) ? 0 : 1;
+    refused += piston->setSetpoint(0.04 + 0.03 * std::sin(now)) ? 0 : 1;
     manager.update(now, kDt);
     const auto& p = jtc->desiredPositions();
     const auto& v = jtc->desiredVelocities();
@@ -88,6 +95,7 @@ struct Arms {
   uvms::JointPositionController* piston = nullptr;
   Eigen::VectorXd zeta;
   double now = 0.0;
+  int refused = 0;  ///< commands a controller refused (a broken benchmark)
 };
 
 void BM_VehicleControllerUpdate(benchmark::State& state) {
@@ -99,7 +107,10 @@ void BM_VehicleControllerUpdate(benchmark::State& state) {
   for (auto _ : state) {
     input.velocity[uvms::kSurge] = 0.25 + 0.01 * std::sin(t);
     t += kDt;
-    benchmark::DoNotOptimize(controller.update(input, kDt));
+    if (controller.update(input, kDt) != uvms::VehicleControlStatus::kOk) {
+      state.SkipWithError("vehicle control failed");
+      break;
+    }
     benchmark::DoNotOptimize(controller.wrench().data());
   }
 }
@@ -115,7 +126,11 @@ void BM_ThrustAllocationAndSetpoints(benchmark::State& state) {
   for (auto _ : state) {
     wrench[uvms::kSurge] = 150.0 * std::sin(t);  // in and out of saturation
     t += kDt;
-    allocator.allocate(wrench, result);
+    const uvms::AllocationStatus status = allocator.allocate(wrench, result);
+    if (status != uvms::AllocationStatus::kOk && status != uvms::AllocationStatus::kSaturated) {
+      state.SkipWithError(uvms::toString(status));
+      break;
+    }
     uvms::thrustToSetpoints(layout(), result.thrust, setpoints);
     benchmark::DoNotOptimize(setpoints.data());
   }
@@ -142,6 +157,9 @@ void BM_JointControllersUpdate(benchmark::State& state) {
   for (auto _ : state) {
     arms.tick();
   }
+  if (arms.refused > 0) {
+    state.SkipWithError("a controller refused a command");
+  }
   benchmark::DoNotOptimize(arms.jtc->status().state);
 }
 BENCHMARK(BM_JointControllersUpdate);
@@ -158,11 +176,20 @@ void BM_ActuationTick(benchmark::State& state) {
   input.feedforward_wrench << 0.0, 0.0, 0.0, 0.0, 4.0, 0.0;
   for (auto _ : state) {
     input.velocity[uvms::kSurge] = 0.25 + 0.01 * std::sin(arms.now);
-    controller.update(input, kDt);
-    allocator.allocate(controller.wrench(), result);
+    const uvms::VehicleControlStatus control = controller.update(input, kDt);
+    const uvms::AllocationStatus allocation = allocator.allocate(controller.wrench(), result);
+    if (control != uvms::VehicleControlStatus::kOk ||
+        (allocation != uvms::AllocationStatus::kOk &&
+         allocation != uvms::AllocationStatus::kSaturated)) {
+      state.SkipWithError("vehicle control or allocation failed");
+      break;
+    }
     uvms::thrustToSetpoints(layout(), result.thrust, setpoints);
     arms.tick();
     benchmark::DoNotOptimize(setpoints.data());
+  }
+  if (arms.refused > 0) {
+    state.SkipWithError("a controller refused a command");
   }
 }
 BENCHMARK(BM_ActuationTick);

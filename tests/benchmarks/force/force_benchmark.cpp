@@ -54,7 +54,11 @@ void BM_FtProcessing(benchmark::State& state) {
   uvms::FtProcessor ft(config().ft_processing);
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ft.update(f.readings[i++ & 255], f.sensor, f.tip, 0.01));
+    if (ft.update(f.readings[i++ & 255], f.sensor, f.tip, 0.01).status ==
+        uvms::FtStatus::kNonFinite) {
+      state.SkipWithError("non-finite FT sample");
+      break;
+    }
   }
 }
 BENCHMARK(BM_FtProcessing);
@@ -85,7 +89,11 @@ void BM_ContactForceTick(benchmark::State& state) {
   uvms::ContactForceController controller(girona1000(), config());
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(controller.update(f.data, f.readings[i++ & 255], f.desired, 0.01));
+    if (controller.update(f.data, f.readings[i++ & 255], f.desired, 0.01).contact.status ==
+        uvms::FtStatus::kNonFinite) {
+      state.SkipWithError("non-finite FT sample");
+      break;
+    }
   }
 }
 BENCHMARK(BM_ContactForceTick);

@@ -184,7 +184,10 @@ void BM_MarkerMapEstimates(benchmark::State& state) {
       observation.reprojection_error = 0.2;
       observations.push_back(observation);
     }
-    map.add(Eigen::Isometry3d::Identity(), observations);
+    if (!map.add(Eigen::Isometry3d::Identity(), observations).pose_valid) {
+      state.SkipWithError("the map refused the frame's pose");
+      return;
+    }
   }
   for (auto _ : state) {
     benchmark::DoNotOptimize(map.trusted());

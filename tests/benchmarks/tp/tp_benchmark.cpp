@@ -3,9 +3,10 @@
 // joint-limit set task, the recursion, and the final scaling.
 
 #include <algorithm>
-#include <chrono>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <time.h>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -50,21 +51,48 @@ Eigen::VectorXd jointsWithBoundaries(int in_band, bool near_singular) {
   return q;
 }
 
-void setGoals(uvms::TaskPrioritySolver& solver, const uvms::Data& data) {
+// The default hierarchy's tasks, resolved once.
+struct Tasks {
+  explicit Tasks(const uvms::TaskHierarchy& h)
+      : auv_position(h.require("auv_position", "bench_tp")),
+        auv_heading(h.require("auv_heading", "bench_tp")),
+        auv_velocity(h.require("auv_velocity", "bench_tp")),
+        eca_ee_pose(h.require("eca_ee_pose", "bench_tp")),
+        bravo_ee_pose(h.require("bravo_ee_pose", "bench_tp")),
+        bravo_ee_compliant_pose(h.require("bravo_ee_compliant_pose", "bench_tp")) {}
+  uvms::TaskId auv_position, auv_heading, auv_velocity, eca_ee_pose, bravo_ee_pose,
+      bravo_ee_compliant_pose;
+};
+
+// A benchmark whose setup fails measures nothing: stop it.
+void expectOk(uvms::CommandResult result) {
+  if (result != uvms::CommandResult::kOk) {
+    throw std::logic_error(std::string("bench_tp: command refused: ") + uvms::toString(result));
+  }
+}
+
+void expectOk(uvms::SolveStatus status) {
+  if (status != uvms::SolveStatus::kOk) {
+    throw std::logic_error("bench_tp: solve failed");
+  }
+}
+
+void setGoals(uvms::TaskPrioritySolver& solver, const Tasks& tasks, const uvms::Data& data) {
   const uvms::Model& model = girona1000();
   const Eigen::Isometry3d& body = data.oMf[0];
-  solver.setSetpoint("auv_position", Eigen::Vector3d(body * Eigen::Vector3d(0.5, -0.2, 0.1)));
-  solver.setSetpoint("auv_heading", 0.4);
-  solver.setSetpoint("auv_velocity", Eigen::Vector4d(0.1, 0.0, 0.0, 0.0));
+  expectOk(solver.setSetpoint(tasks.auv_position,
+                              Eigen::Vector3d(body * Eigen::Vector3d(0.5, -0.2, 0.1))));
+  expectOk(solver.setSetpoint(tasks.auv_heading, 0.4));
+  expectOk(solver.setSetpoint(tasks.auv_velocity, Eigen::Vector4d(0.1, 0.0, 0.0, 0.0)));
   Eigen::Isometry3d magnet = data.oMf[model.roleFrame("magnet")];
   magnet.translation() += Eigen::Vector3d(0.1, 0.05, -0.05);
-  solver.setSetpoint("eca_ee_pose", magnet);
+  expectOk(solver.setSetpoint(tasks.eca_ee_pose, magnet));
   Eigen::Isometry3d tip = data.oMf[model.roleFrame("probe_tip")];
   tip.translation() += Eigen::Vector3d(-0.05, 0.1, 0.05);
   tip.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()) * tip.linear();
-  solver.setSetpoint("bravo_ee_pose", tip);
+  expectOk(solver.setSetpoint(tasks.bravo_ee_pose, tip));
   tip.translation().z() += 0.01;
-  solver.setSetpoint("bravo_ee_compliant_pose", tip);
+  expectOk(solver.setSetpoint(tasks.bravo_ee_compliant_pose, tip));
 }
 
 // args: recursion (0 projected residual, 1 post-projection), joints in a band,
@@ -74,6 +102,7 @@ void BM_TpTick(benchmark::State& state) {
   const uvms::Model& model = girona1000();
   const uvms::TaskHierarchy h =
       hierarchy(state.range(0) == 0 ? "projected_residual" : "post_projection");
+  const Tasks tasks(h);
   uvms::TaskPrioritySolver solver(model, h);
   uvms::Data data(model);
   const Eigen::VectorXd q =
@@ -82,26 +111,37 @@ void BM_TpTick(benchmark::State& state) {
       {1.0, 2.0, 3.0}, Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ())));
   uvms::forwardKinematics(model, data, pose, q);
   for (int i = 0; i < h.size(); ++i) {
-    solver.setEnabled(h.task(i).name(), true);
+    expectOk(solver.setEnabled(uvms::TaskId(i), true));
   }
   solver.completeTransitions();
-  setGoals(solver, data);
+  setGoals(solver, tasks, data);
   double now = 0.0;
   if (state.range(2) != 0) {
     // A 1000 s transition: it stays at its start for the whole benchmark.
-    solver.setEnabled("bravo_ee_pose", false);
-    solver.solve(data, Twist::Zero(), now);
+    expectOk(solver.setEnabled(tasks.bravo_ee_pose, false));
+    expectOk(solver.solve(data, Twist::Zero(), now));
   }
   const Twist nu = Twist::Zero();
   int passes = 0;
   for (auto _ : state) {
     uvms::forwardKinematics(model, data, pose, q);
-    benchmark::DoNotOptimize(solver.solve(data, nu, now));
+    if (solver.solve(data, nu, now) != uvms::SolveStatus::kOk) {
+      state.SkipWithError("solve failed");
+      break;
+    }
     benchmark::DoNotOptimize(solver.zeta().data());
     passes = solver.passes();
     now += 1e-9;
   }
   state.counters["passes"] = passes;
+}
+
+// CPU time of the calling thread [us]: what a tick costs, without the time
+// other processes on the shared machine take from it.
+double threadCpuMicroseconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e6 + static_cast<double>(t.tv_nsec) * 1e-3;
 }
 
 double maxStatistic(const std::vector<double>& v) {
@@ -126,6 +166,7 @@ BENCHMARK(BM_TpTick)
 void BM_TpTickReplay(benchmark::State& state) {
   const uvms::Model& model = girona1000();
   const uvms::TaskHierarchy h = hierarchy("projected_residual");
+  const Tasks tasks(h);
   std::vector<double> ticks;
   int worst_passes = 0;
   for (auto _ : state) {
@@ -133,30 +174,30 @@ void BM_TpTickReplay(benchmark::State& state) {
     uvms::Data data(model);
     Eigen::VectorXd q = jointsWithBoundaries(0, false);
     Eigen::Isometry3d pose = uvms::vehiclePose({0, 0, 0}, Eigen::Quaterniond::Identity());
-    solver.setEnabled("eca_ee_pose", true);
-    solver.setEnabled("bravo_ee_pose", true);
+    expectOk(solver.setEnabled(tasks.eca_ee_pose, true));
+    expectOk(solver.setEnabled(tasks.bravo_ee_pose, true));
     solver.completeTransitions();
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (int tick = 0; tick < 3000; ++tick) {
       uvms::forwardKinematics(model, data, pose, q);
       if (tick % 100 == 0) {
-        for (const char* task : {"eca_ee_pose", "bravo_ee_pose"}) {
+        for (const uvms::TaskId task : {tasks.eca_ee_pose, tasks.bravo_ee_pose}) {
           Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
           goal.translation() = pose * Eigen::Vector3d(u(rng), u(rng), u(rng));
-          solver.setSetpoint(task, goal);
+          expectOk(solver.setSetpoint(task, goal));
         }
       }
       if (tick % 300 == 150) {
-        const bool compliant = solver.report("bravo_ee_pose")->enabled;
-        solver.setEnabled("bravo_ee_pose", !compliant);
-        solver.setEnabled("bravo_ee_compliant_pose", compliant);
+        const bool compliant = solver.report(tasks.bravo_ee_pose).enabled;
+        expectOk(solver.setEnabled(tasks.bravo_ee_pose, !compliant));
+        expectOk(solver.setEnabled(tasks.bravo_ee_compliant_pose, compliant));
       }
-      const auto start = std::chrono::steady_clock::now();
+      const double start = threadCpuMicroseconds();
       uvms::forwardKinematics(model, data, pose, q);
-      solver.solve(data, Twist::Zero(), tick * 0.01);
-      const auto end = std::chrono::steady_clock::now();
-      ticks.push_back(std::chrono::duration<double, std::micro>(end - start).count());
+      const uvms::SolveStatus status = solver.solve(data, Twist::Zero(), tick * 0.01);
+      ticks.push_back(threadCpuMicroseconds() - start);
+      expectOk(status);
       worst_passes = std::max(worst_passes, solver.passes());
       const Eigen::VectorXd& zeta = solver.zeta();
       pose.translation() += pose.linear() * zeta.head<3>() * 0.01;

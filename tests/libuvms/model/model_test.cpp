@@ -88,6 +88,17 @@ TEST(Model, SupportingJointsAreTheChainToTheFrame) {
   EXPECT_EQ(model.joints[tool.supporting_joints[2]].name, "p");
 }
 
+TEST(Model, AncestryFollowsTheParentsToTheBase) {
+  const Model model = buildModelFromText(twoLinkUrdf(), "r.urdf", kTwoLinkConfig, "c.yaml");
+  const int base = model.findFrame("base"), l1 = model.findFrame("l1"), l2 = model.findFrame("l2"),
+            tool = model.findFrame("tool");
+  EXPECT_TRUE(isAncestor(model, base, tool));
+  EXPECT_TRUE(isAncestor(model, l1, tool));
+  EXPECT_TRUE(isAncestor(model, tool, tool));  // a frame is its own ancestor
+  EXPECT_FALSE(isAncestor(model, tool, l2));
+  EXPECT_FALSE(isAncestor(model, l2, l1));
+}
+
 TEST(Model, MissingLinkNamesFileAndJoint) {
   std::string urdf = twoLinkUrdf();
   urdf.replace(urdf.find("<child link=\"l2\"/>"), 18, "<child link=\"l9\"/>");

@@ -59,7 +59,6 @@ TEST_F(JointLimitTaskTest, ErrorAndReferencePointBackToTheBandEdge) {
   task_.evaluate(context(), TaskSetpoint{}, out);
   EXPECT_NEAR(out.error[0], 0.05, 1e-12);         // edge -1.7 minus q
   EXPECT_NEAR(out.sigma_dot_ref[0], 0.1, 1e-12);  // gain 2
-  EXPECT_NEAR(task_.depth(0, context()), 0.05, 1e-12);
   EXPECT_FALSE(out.within_tolerance);
   EXPECT_EQ(out.jacobian(0, joint_.zeta_index), 1.0);
   at(0.0);

@@ -28,9 +28,9 @@ TEST(TaskHierarchy, DefaultFileIsTable1) {
   for (int i = 0; i < 7; ++i) {
     EXPECT_EQ(h.task(i).name(), names[i]);
     EXPECT_EQ(h.task(i).type(), types[i]) << names[i];
-    EXPECT_EQ(h.find(names[i]), i);
+    EXPECT_EQ(h.find(names[i]), TaskId(i));
   }
-  EXPECT_EQ(h.find("nope"), -1);
+  EXPECT_FALSE(h.find("nope").valid());
   EXPECT_EQ(h.options().recursion, Recursion::kProjectedResidual);
   // Task 4 is feed-forward only.
   EXPECT_EQ(h.task(3).gain().norm(), 0.0);
@@ -55,7 +55,7 @@ TEST(TaskHierarchy, DefaultFileIsTable1) {
 
 std::string kSolver =
     "solver: {recursion: post_projection, singular_value_threshold: 0.05, max_damping: 0.05,\n"
-    "         ramp_time: 1.0, boundary_search_limit: 4, max_running_transitions: 2}\n"
+    "         ramp_time: 1.0, max_running_transitions: 2}\n"
     "vehicle_velocity_limits: {surge: 0.5, sway: 0.25, heave: 0.4, roll: 0, pitch: 0.1, yaw: "
     "0.3}\n";
 
@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadFile{"unknown recursion",
                 "solver: {recursion: pseudo, singular_value_threshold: 0.05, max_damping: 0.05,\n"
-                "  ramp_time: 1, boundary_search_limit: 4}\n",
+                "  ramp_time: 1}\n",
                 "tp.yaml:1:21: solver.recursion: unknown recursion 'pseudo'"},
         BadFile{"unknown top-level key", kSolver + "task: []\n", "tp.yaml:4:1: unknown key 'task'"},
         BadFile{"unknown task type",
@@ -170,20 +170,40 @@ INSTANTIATE_TEST_SUITE_P(
                 "tp.yaml:6:25: tasks[0].activation_margin: joint 'eca_joint2' range 2.4"},
         BadFile{"controlled DOF without a velocity limit",
                 "solver: {recursion: post_projection, singular_value_threshold: 0.05,\n"
-                "  max_damping: 0.05, ramp_time: 1.0, boundary_search_limit: 4,\n"
+                "  max_damping: 0.05, ramp_time: 1.0,\n"
                 "  max_running_transitions: 2}\n"
                 "vehicle_velocity_limits: {surge: 0, sway: 0.25, heave: 0.4, roll: 0, pitch: "
                 "0.1, yaw: 0.3}\n",
                 "tp.yaml:4:34: vehicle_velocity_limits.surge: a controlled DOF needs a positive"},
-        BadFile{"search limit out of range",
-                "solver: {recursion: post_projection, singular_value_threshold: 0.05,\n"
-                "  max_damping: 0.05, ramp_time: 1.0, boundary_search_limit: 12}\n",
-                "tp.yaml:2:61: solver.boundary_search_limit: expected an integer in [0, 8]"},
         BadFile{"too many blended transitions",
                 "solver: {recursion: post_projection, singular_value_threshold: 0.05,\n"
-                "  max_damping: 0.05, ramp_time: 1.0, boundary_search_limit: 4,\n"
+                "  max_damping: 0.05, ramp_time: 1.0,\n"
                 "  max_running_transitions: 5}\n",
                 "tp.yaml:3:28: solver.max_running_transitions: expected an integer in [1, 4]"}));
+
+// Names a program needs are resolved when it is built: a task renamed in the
+// YAML is refused there, naming who needed it, the file and what it has.
+TEST(TaskHierarchy, RequireRefusesAMissingTaskNamingFileAndKey) {
+  const std::string path = testing::defaultHierarchyPath();
+  const TaskHierarchy h = loadTaskHierarchy(girona1000(), path);
+  EXPECT_EQ(h.require("auv_velocity", "runtime"), TaskId(3));
+  EXPECT_EQ(h.source(), path);
+  try {
+    h.require("auv_speed", "vehicle runtime");
+    ADD_FAILURE() << "no error for a missing task";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("vehicle runtime: no task 'auv_speed' in " + path +
+                                    " (tasks: joint_limits auv_position"));
+  }
+  const ConfigNode node = ConfigNode::parse("ports: {task: auv_speed}\n", "tree.yaml");
+  EXPECT_EQ(h.require(ConfigNode::parse("task: auv_heading\n", "tree.yaml")["task"]), TaskId(2));
+  try {
+    h.require(node["ports"]["task"]);
+    ADD_FAILURE() << "no error for a missing task";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("tree.yaml:1:15: ports.task: no task 'auv_speed'"));
+  }
+}
 
 TEST(TaskHierarchy, MissingFileIsAnError) {
   EXPECT_THROW(loadTaskHierarchy(girona1000(), "/nonexistent/tp.yaml"), ConfigError);

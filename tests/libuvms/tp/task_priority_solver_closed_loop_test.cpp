@@ -22,6 +22,7 @@ namespace {
 
 using testing::Configuration;
 using testing::girona1000;
+using testing::idOf;
 using Twist = Eigen::Matrix<double, 6, 1>;
 
 constexpr double kDt = 0.01;
@@ -91,23 +92,24 @@ TEST(SolverClosedLoop, CompatibleTasksConvergeFromRandomStarts) {
     forwardKinematics(model, goal, target.vehicle_pose, target.q);
     Loop loop(hierarchy, perturbed(model, target, rng));
     TaskPrioritySolver& s = loop.solver_;
-    ASSERT_EQ(s.setSetpoint("auv_position", Eigen::Vector3d(goal.oMf[0].translation())),
+    ASSERT_EQ(s.setSetpoint(idOf(s, "auv_position"), Eigen::Vector3d(goal.oMf[0].translation())),
               CommandResult::kOk);
-    ASSERT_EQ(s.setSetpoint("auv_heading", heading(goal.oMf[0].linear())), CommandResult::kOk);
-    ASSERT_EQ(s.setSetpoint("eca_ee_pose", goal.oMf[model.roleFrame("magnet")]),
+    ASSERT_EQ(s.setSetpoint(idOf(s, "auv_heading"), heading(goal.oMf[0].linear())),
+              CommandResult::kOk);
+    ASSERT_EQ(s.setSetpoint(idOf(s, "eca_ee_pose"), goal.oMf[model.roleFrame("magnet")]),
               CommandResult::kOk);
     const Eigen::Isometry3d tip = goal.oMf[model.roleFrame("probe_tip")];
-    ASSERT_EQ(s.setSetpoint("bravo_ee_pose", tip), CommandResult::kOk);
-    ASSERT_EQ(s.setSetpoint("bravo_ee_compliant_pose", tip), CommandResult::kOk);
+    ASSERT_EQ(s.setSetpoint(idOf(s, "bravo_ee_pose"), tip), CommandResult::kOk);
+    ASSERT_EQ(s.setSetpoint(idOf(s, "bravo_ee_compliant_pose"), tip), CommandResult::kOk);
     for (const char* task : {"eca_ee_pose", "bravo_ee_pose", "bravo_ee_compliant_pose"}) {
-      s.setEnabled(task, true);
+      EXPECT_EQ(s.setEnabled(idOf(s, task), true), CommandResult::kOk);
     }
     s.completeTransitions();
     loop.run(60.0);
-    loop.step();
+    ASSERT_EQ(loop.step(), SolveStatus::kOk);
     for (const char* task : {"auv_position", "auv_heading", "eca_ee_pose", "bravo_ee_pose",
                              "bravo_ee_compliant_pose"}) {
-      const TaskReport& r = *s.report(task);
+      const TaskReport& r = s.report(idOf(s, task));
       EXPECT_TRUE(r.within_tolerance)
           << "trial " << trial << " " << task << " error " << r.error.transpose();
     }
@@ -135,12 +137,13 @@ TEST(SolverClosedLoop, WithConflictingTasksTheHigherOneWins) {
     const TaskHierarchy hierarchy =
         testing::hierarchyFromTasks(vehicle_first ? auv + tip : tip + auv);
     Loop loop(hierarchy, start);
-    loop.solver_.setSetpoint("auv_position", station);
-    loop.solver_.setSetpoint("tip", far_point);
+    EXPECT_EQ(loop.solver_.setSetpoint(idOf(loop.solver_, "auv_position"), station),
+              CommandResult::kOk);
+    EXPECT_EQ(loop.solver_.setSetpoint(idOf(loop.solver_, "tip"), far_point), CommandResult::kOk);
     loop.run(40.0);
-    loop.step();
-    const TaskReport& vehicle = *loop.solver_.report("auv_position");
-    const TaskReport& arm = *loop.solver_.report("tip");
+    ASSERT_EQ(loop.step(), SolveStatus::kOk);
+    const TaskReport& vehicle = loop.solver_.report(idOf(loop.solver_, "auv_position"));
+    const TaskReport& arm = loop.solver_.report(idOf(loop.solver_, "tip"));
     if (vehicle_first) {
       EXPECT_TRUE(vehicle.within_tolerance) << vehicle.error.transpose();
       EXPECT_GT(arm.error_norm, 2.0);
@@ -157,8 +160,8 @@ TEST(SolverClosedLoop, JointLimitsHoldThroughTenThousandStepsOfRandomGoals) {
   std::mt19937 rng(12);
   Loop loop(hierarchy, testing::randomLevelConfiguration(model, rng, 0.2));
   TaskPrioritySolver& s = loop.solver_;
-  s.setEnabled("eca_ee_pose", true);
-  s.setEnabled("bravo_ee_pose", true);
+  EXPECT_EQ(s.setEnabled(idOf(s, "eca_ee_pose"), true), CommandResult::kOk);
+  EXPECT_EQ(s.setEnabled(idOf(s, "bravo_ee_pose"), true), CommandResult::kOk);
   s.completeTransitions();
   std::uniform_real_distribution<double> box(-1.5, 1.5);
   const JointLimitTask& limits = static_cast<const JointLimitTask&>(hierarchy.task(0));
@@ -176,14 +179,14 @@ TEST(SolverClosedLoop, JointLimitsHoldThroughTenThousandStepsOfRandomGoals) {
         Eigen::Isometry3d goal = Eigen::Isometry3d::Identity();
         goal.translation() = body * Eigen::Vector3d(box(rng), box(rng), box(rng));
         goal.linear() = testing::randomQuaternion(rng).toRotationMatrix();
-        ASSERT_EQ(s.setSetpoint(task, goal), CommandResult::kOk);
+        ASSERT_EQ(s.setSetpoint(idOf(s, task), goal), CommandResult::kOk);
       }
       ++segments;
     }
     ASSERT_EQ(loop.step(), SolveStatus::kOk);
     max_passes = std::max(max_passes, s.passes());
     for (std::size_t r = 0; r < was.size(); ++r) {
-      const bool applied = s.report("joint_limits")->applied[r];
+      const bool applied = s.report(idOf(s, "joint_limits")).applied[r];
       if (applied && !was[r] && step - released[r] <= 10) {
         ++rapid;
       }
@@ -203,14 +206,14 @@ TEST(SolverClosedLoop, JointLimitsHoldThroughTenThousandStepsOfRandomGoals) {
   // No chattering: at most two rows enter the hierarchy per new goal, and a
   // row hardly ever re-enters within 0.1 s of leaving (a row flipping every
   // tick would do so thousands of times).
-  const int activations = s.report("joint_limits")->activations;
+  const int activations = s.report(idOf(s, "joint_limits")).activations;
   EXPECT_GT(activations, 0);
   EXPECT_LE(activations, 2 * segments);
   EXPECT_LE(rapid, 2);
   // Joints stop within about one tick of entering the 0.1 rad band (0.5 rad/s x 10 ms).
   EXPECT_GT(closest, 0.1 - 0.5 * kDt - 1e-9);
-  // The search never exceeded its bound: 2^4 passes.
-  EXPECT_LE(max_passes, 16);
+  // The activation is linear: at most one pass per watched joint, plus one.
+  EXPECT_LE(max_passes, limits.dimension() + 1);
 }
 
 // Sweeps Bravo joint 3 through the elbow singularity near 1.1 rad (the arm
@@ -230,7 +233,7 @@ Sweep sweepElbow(double threshold, int samples) {
       ConfigNode::parse(
           "solver: {recursion: projected_residual, singular_value_threshold: " + damping +
               ", max_damping: " + damping +
-              ", ramp_time: 0, boundary_search_limit: 4, max_running_transitions: 2}\n"
+              ", ramp_time: 0, max_running_transitions: 2}\n"
               "vehicle_velocity_limits: {surge: 0.5, sway: 0.25, heave: 0.4, roll: 0, pitch: 0.1, "
               "yaw: 0.3}\n"
               "tasks:\n"
@@ -256,12 +259,12 @@ Sweep sweepElbow(double threshold, int samples) {
     Eigen::Isometry3d goal = data.oMf[model.roleFrame("probe_tip")];
     goal.translation() += Eigen::Vector3d(0.05, 0.0, 0.0);
     goal.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitZ()) * goal.linear();
-    solver.setSetpoint("tip", goal);
+    EXPECT_EQ(solver.setSetpoint(idOf(solver, "tip"), goal), CommandResult::kOk);
     EXPECT_EQ(solver.solve(data, Twist::Zero(), 0.0), SolveStatus::kOk);
     sweep.raw.emplace_back(solver.zeta() / solver.scale());
     sweep.largest_reference =
-        std::max(sweep.largest_reference, solver.report(2).sigma_dot_ref.norm());
-    sweep.damped = sweep.damped || solver.report(2).conditioning.damped;
+        std::max(sweep.largest_reference, solver.report(TaskId(2)).sigma_dot_ref.norm());
+    sweep.damped = sweep.damped || solver.report(TaskId(2)).conditioning.damped;
   }
   return sweep;
 }
@@ -314,20 +317,29 @@ double largestSwitchingStep(double ramp_time, double dt) {
   Data data(model);
   forwardKinematics(model, data, c.vehicle_pose, c.q);
   TaskPrioritySolver s(model, hierarchy);
-  s.setEnabled("joint_limits", false);  // its rows enter at once, by design
+  EXPECT_EQ(s.setEnabled(idOf(s, "joint_limits"), false),
+            CommandResult::kOk);  // its rows enter at once, by design
   const Eigen::Isometry3d& body = data.oMf[0];
-  s.setSetpoint("auv_position", Eigen::Vector3d(body * Eigen::Vector3d(0.3, -0.2, 0.1)));
-  s.setSetpoint("auv_heading", heading(body.linear()) + 0.2);
-  s.setSetpoint("auv_velocity", Eigen::Vector4d(0.1, 0.0, 0.0, 0.05));
+  EXPECT_EQ(s.setSetpoint(idOf(s, "auv_position"),
+                          Eigen::Vector3d(body * Eigen::Vector3d(0.3, -0.2, 0.1))),
+            CommandResult::kOk);
+  EXPECT_EQ(s.setSetpoint(idOf(s, "auv_heading"), heading(body.linear()) + 0.2),
+            CommandResult::kOk);
+  EXPECT_EQ(s.setSetpoint(idOf(s, "auv_velocity"), Eigen::Vector4d(0.1, 0.0, 0.0, 0.05)),
+            CommandResult::kOk);
   const auto moved = [](Eigen::Isometry3d pose, const Eigen::Vector3d& by, double turn) {
     pose.translation() += by;
     pose.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * pose.linear();
     return pose;
   };
   const Eigen::Isometry3d tip = data.oMf[model.roleFrame("probe_tip")];
-  s.setSetpoint("eca_ee_pose", moved(data.oMf[model.roleFrame("magnet")], {0.05, 0, 0}, 0.1));
-  s.setSetpoint("bravo_ee_pose", moved(tip, {0.1, 0, 0}, 0.0));
-  s.setSetpoint("bravo_ee_compliant_pose", moved(tip, {0, 0.05, 0.02}, 0.1));
+  EXPECT_EQ(s.setSetpoint(idOf(s, "eca_ee_pose"),
+                          moved(data.oMf[model.roleFrame("magnet")], {0.05, 0, 0}, 0.1)),
+            CommandResult::kOk);
+  EXPECT_EQ(s.setSetpoint(idOf(s, "bravo_ee_pose"), moved(tip, {0.1, 0, 0}, 0.0)),
+            CommandResult::kOk);
+  EXPECT_EQ(s.setSetpoint(idOf(s, "bravo_ee_compliant_pose"), moved(tip, {0, 0.05, 0.02}, 0.1)),
+            CommandResult::kOk);
   const char* toggled[] = {"auv_position", "auv_heading", "auv_velocity", "eca_ee_pose"};
   const VelocityVector& limits = hierarchy.velocityLimits();
   std::uniform_int_distribution<int> pick(0, 3);
@@ -341,11 +353,12 @@ double largestSwitchingStep(double ramp_time, double dt) {
       const int command = tick / ticks_per_command;
       if (command % 10 == 5) {
         compliant = !compliant;
-        s.setEnabled("bravo_ee_pose", !compliant);
-        s.setEnabled("bravo_ee_compliant_pose", compliant);
+        EXPECT_EQ(s.setEnabled(idOf(s, "bravo_ee_pose"), !compliant), CommandResult::kOk);
+        EXPECT_EQ(s.setEnabled(idOf(s, "bravo_ee_compliant_pose"), compliant), CommandResult::kOk);
       } else if (toggle(rng)) {
         const char* task = toggled[pick(rng)];
-        s.setEnabled(task, !s.report(task)->enabled);
+        EXPECT_EQ(s.setEnabled(idOf(s, task), !s.report(idOf(s, task)).enabled),
+                  CommandResult::kOk);
       }
     }
     EXPECT_EQ(s.solve(data, Twist::Zero(), tick * dt), SolveStatus::kOk);
@@ -395,23 +408,27 @@ TEST(SolverClosedLoop, RandomCommandsGiveNoNaNAndStayInsideTheLimits) {
     loop.update();
     const Eigen::Isometry3d& body = loop.data_.oMf[0];
     if (tick % 100 == 0) {
-      s.setSetpoint("auv_position",
-                    Eigen::Vector3d(body * Eigen::Vector3d(u(rng), u(rng), u(rng))));
-      s.setSetpoint("auv_heading", heading(body.linear()) + u(rng));
-      s.setSetpoint("auv_velocity", Eigen::Vector4d(0.2 * u(rng), 0.1 * u(rng), 0.0, 0.1 * u(rng)));
+      EXPECT_EQ(s.setSetpoint(idOf(s, "auv_position"),
+                              Eigen::Vector3d(body * Eigen::Vector3d(u(rng), u(rng), u(rng)))),
+                CommandResult::kOk);
+      EXPECT_EQ(s.setSetpoint(idOf(s, "auv_heading"), heading(body.linear()) + u(rng)),
+                CommandResult::kOk);
+      EXPECT_EQ(s.setSetpoint(idOf(s, "auv_velocity"),
+                              Eigen::Vector4d(0.2 * u(rng), 0.1 * u(rng), 0.0, 0.1 * u(rng))),
+                CommandResult::kOk);
       for (const char* task : {"eca_ee_pose", "bravo_ee_pose"}) {
         Eigen::Isometry3d goal(testing::randomQuaternion(rng));
         goal.translation() = body * Eigen::Vector3d(u(rng), u(rng), u(rng));
-        s.setSetpoint(task, goal);
+        EXPECT_EQ(s.setSetpoint(idOf(s, task), goal), CommandResult::kOk);
       }
     }
     if (tick % 10 == 0 && std::bernoulli_distribution(0.3)(rng)) {
       const char* task = toggled[pick(rng)];
-      s.setEnabled(task, !s.report(task)->enabled);
+      EXPECT_EQ(s.setEnabled(idOf(s, task), !s.report(idOf(s, task)).enabled), CommandResult::kOk);
     }
     Eigen::Isometry3d deformed = loop.data_.oMf[model.roleFrame("probe_tip")];
     deformed.translation() += Eigen::Vector3d(0.0, 0.0, 0.02 * u(rng));
-    s.setSetpoint("bravo_ee_compliant_pose", deformed);
+    EXPECT_EQ(s.setSetpoint(idOf(s, "bravo_ee_compliant_pose"), deformed), CommandResult::kOk);
     ASSERT_EQ(loop.step(), SolveStatus::kOk);
     const Eigen::VectorXd& zeta = s.zeta();
     ASSERT_TRUE(zeta.allFinite()) << tick;

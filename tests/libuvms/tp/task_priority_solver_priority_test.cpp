@@ -20,6 +20,7 @@ namespace uvms {
 namespace {
 
 using testing::girona1000;
+using testing::idOf;
 using Twist = Eigen::Matrix<double, 6, 1>;
 
 // Tasks sharing the vehicle DOFs, so lower tasks really compete with higher
@@ -58,27 +59,30 @@ void setSmallOffsets(TaskPrioritySolver& solver, const Model& model, const Data&
   };
   const Eigen::Isometry3d& tip = data.oMf[model.roleFrame("probe_tip")];
   const Eigen::Isometry3d& magnet = data.oMf[model.roleFrame("magnet")];
-  ASSERT_EQ(solver.setSetpoint("bravo_position", Eigen::Vector3d(tip.translation() + offset())),
+  ASSERT_EQ(solver.setSetpoint(idOf(solver, "bravo_position"),
+                               Eigen::Vector3d(tip.translation() + offset())),
             CommandResult::kOk);
-  ASSERT_EQ(solver.setSetpoint("heading", heading(data.oMf[0].linear()) + u(rng)),
+  ASSERT_EQ(solver.setSetpoint(idOf(solver, "heading"), heading(data.oMf[0].linear()) + u(rng)),
             CommandResult::kOk);
-  ASSERT_EQ(solver.setSetpoint("eca_position", Eigen::Vector3d(magnet.translation() + offset())),
+  ASSERT_EQ(solver.setSetpoint(idOf(solver, "eca_position"),
+                               Eigen::Vector3d(magnet.translation() + offset())),
             CommandResult::kOk);
   Eigen::Isometry3d tip_goal = tip;
   tip_goal.linear() = turned(tip.linear());
-  ASSERT_EQ(solver.setSetpoint("bravo_orientation", tip_goal), CommandResult::kOk);
-  ASSERT_EQ(solver.setSetpoint("heave", Eigen::VectorXd::Constant(1, u(rng))), CommandResult::kOk);
-  ASSERT_EQ(
-      solver.setSetpoint("auv_position", Eigen::Vector3d(data.oMf[0].translation() + offset())),
-      CommandResult::kOk);
+  ASSERT_EQ(solver.setSetpoint(idOf(solver, "bravo_orientation"), tip_goal), CommandResult::kOk);
+  ASSERT_EQ(solver.setSetpoint(idOf(solver, "heave"), Eigen::VectorXd::Constant(1, u(rng))),
+            CommandResult::kOk);
+  ASSERT_EQ(solver.setSetpoint(idOf(solver, "auv_position"),
+                               Eigen::Vector3d(data.oMf[0].translation() + offset())),
+            CommandResult::kOk);
   Eigen::Isometry3d magnet_goal = magnet;
   magnet_goal.linear() = turned(magnet.linear());
-  ASSERT_EQ(solver.setSetpoint("eca_orientation", magnet_goal), CommandResult::kOk);
+  ASSERT_EQ(solver.setSetpoint(idOf(solver, "eca_orientation"), magnet_goal), CommandResult::kOk);
   Eigen::VectorXd posture(10);
   for (int i = 0; i < 10; ++i) {
     posture[i] = data.q[i] + u(rng);
   }
-  ASSERT_EQ(solver.setSetpoint("posture", posture), CommandResult::kOk);
+  ASSERT_EQ(solver.setSetpoint(idOf(solver, "posture"), posture), CommandResult::kOk);
 }
 
 struct Snapshot {
@@ -93,7 +97,9 @@ Snapshot solveWith(TaskPrioritySolver& solver, const Data& data, const std::vect
                    double& now) {
   const TaskHierarchy& h = solver.hierarchy();
   for (int i = 0; i < h.size(); ++i) {
-    solver.setEnabled(h.task(i).name(), enabled[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(
+        solver.setEnabled(idOf(solver, h.task(i).name()), enabled[static_cast<std::size_t>(i)]),
+        CommandResult::kOk);
   }
   solver.completeTransitions();
   EXPECT_EQ(solver.solve(data, Twist::Zero(), now), SolveStatus::kOk);
@@ -102,9 +108,9 @@ Snapshot solveWith(TaskPrioritySolver& solver, const Data& data, const std::vect
   s.enabled = enabled;
   s.scale = solver.scale();
   for (int i = 0; i < h.size(); ++i) {
-    s.achieved.emplace_back(solver.report(i).achieved);
-    s.damped.push_back(solver.report(i).conditioning.damped);
-    s.applied.push_back(solver.report(i).applied);
+    s.achieved.emplace_back(solver.report(TaskId(i)).achieved);
+    s.damped.push_back(solver.report(TaskId(i)).conditioning.damped);
+    s.applied.push_back(solver.report(TaskId(i)).applied);
   }
   return s;
 }
@@ -131,7 +137,9 @@ void checkPreservation(const std::string& recursion) {
     enabled[static_cast<std::size_t>(added)] = false;
     // Setpoints after the enable commands: a disabled task keeps them.
     for (int i = 0; i < n; ++i) {
-      solver.setEnabled(hierarchy.task(i).name(), enabled[static_cast<std::size_t>(i)]);
+      EXPECT_EQ(solver.setEnabled(idOf(solver, hierarchy.task(i).name()),
+                                  enabled[static_cast<std::size_t>(i)]),
+                CommandResult::kOk);
     }
     setSmallOffsets(solver, model, data, rng);
     const Snapshot before = solveWith(solver, data, enabled, now);
@@ -215,15 +223,15 @@ TEST(SolverPriority, OnlyProjectedResidualMeetsAFeasibleLowerTaskExactly) {
     const double goal_heading = heading(data.oMf[0].linear()) + 0.05;
     TaskPrioritySolver a(model, residual), b(model, post);
     for (TaskPrioritySolver* s : {&a, &b}) {
-      s->setSetpoint("bravo_position", goal);
-      s->setSetpoint("heading", goal_heading);
+      EXPECT_EQ(s->setSetpoint(idOf(*s, "bravo_position"), goal), CommandResult::kOk);
+      EXPECT_EQ(s->setSetpoint(idOf(*s, "heading"), goal_heading), CommandResult::kOk);
       ASSERT_EQ(s->solve(data, Twist::Zero(), 0.0), SolveStatus::kOk);
       ASSERT_EQ(s->scale(), 1.0);
       // The top task is met exactly by both.
-      EXPECT_LT((s->report(0).achieved - s->report(0).sigma_dot_ref).norm(), 1e-9);
+      EXPECT_LT((s->report(TaskId(0)).achieved - s->report(TaskId(0)).sigma_dot_ref).norm(), 1e-9);
     }
-    EXPECT_NEAR(a.report(1).achieved[0], a.report(1).sigma_dot_ref[0], 1e-9);
-    if (std::abs(b.report(1).achieved[0] - b.report(1).sigma_dot_ref[0]) > 1e-4) {
+    EXPECT_NEAR(a.report(TaskId(1)).achieved[0], a.report(TaskId(1)).sigma_dot_ref[0], 1e-9);
+    if (std::abs(b.report(TaskId(1)).achieved[0] - b.report(TaskId(1)).sigma_dot_ref[0]) > 1e-4) {
       ++differing;
     }
   }

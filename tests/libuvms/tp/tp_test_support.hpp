@@ -11,6 +11,7 @@
 #include "libuvms/kinematics/forward_kinematics.hpp"
 #include "libuvms/model/model.hpp"
 #include "libuvms/tp/task_hierarchy.hpp"
+#include "libuvms/tp/task_priority_solver.hpp"
 #include "tests/support/random_configuration.hpp"
 
 namespace uvms::testing {
@@ -29,12 +30,18 @@ inline TaskHierarchy hierarchyFromTasks(const std::string& tasks,
       "solver: {recursion: " + recursion +
       ", singular_value_threshold: 0.05, max_damping: 0.05, ramp_time: " +
       std::to_string(ramp_time) +
-      ", boundary_search_limit: 4, max_running_transitions: 2}\n"
+      ", max_running_transitions: 2}\n"
       "vehicle_velocity_limits: {surge: 0.5, sway: 0.25, heave: 0.4, roll: 0, pitch: 0.1, yaw: "
       "0.3}\n"
       "tasks:\n" +
       tasks;
   return parseTaskHierarchy(girona1000(), ConfigNode::parse(text, "test.yaml"));
+}
+
+/// The handle of the task called `name` in the solver's hierarchy (invalid
+/// when there is none, so commands with it return kUnknownTask).
+inline TaskId idOf(const TaskPrioritySolver& solver, std::string_view name) {
+  return solver.hierarchy().find(name);
 }
 
 /// Moves the configuration by zeta for dt seconds: the vehicle by its body
