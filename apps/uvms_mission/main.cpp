@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "apps/common/app_main.hpp"
@@ -327,6 +329,10 @@ int run(int argc, char** argv) {
           mission_progress.phase(), mission_progress.probePoint(),
           "mission " + summary.outcome) != uvms::PublishStatus::kQueued) {
     summary.errors.push_back("the mission log refused the final mission event");
+  }
+  if (runtime.refusedPoses() > 0) {
+    summary.errors.push_back("the localizer refused the vehicle pose at " +
+                             std::to_string(runtime.refusedPoses()) + " control tick(s)");
   }
   if (const std::size_t refused = recorder.refusedEvents() + telemetry.refused(); refused > 0) {
     summary.errors.push_back(std::to_string(refused) +

@@ -21,9 +21,9 @@ CameraStructureLocalizer::CameraStructureLocalizer(const LocalizerConfig& config
       collector_(config),
       history_(kPoseHistoryCapacity, kPoseHistoryMaxGap) {}
 
-void CameraStructureLocalizer::recordPose(double stamp,
+bool CameraStructureLocalizer::recordPose(double stamp,
                                           const Eigen::Isometry3d& world_T_body) noexcept {
-  history_.push(stamp, world_T_body);
+  return history_.push(stamp, world_T_body);
 }
 
 void CameraStructureLocalizer::start(double now) {

@@ -38,7 +38,7 @@ class CameraStructureLocalizer final : public StructureLocalizer {
   /// Throws std::invalid_argument on a bad camera or detector configuration.
   CameraStructureLocalizer(const LocalizerConfig& config, FrameSource frames);
 
-  void recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept override;
+  bool recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept override;
 
   void start(double now) override;
   Progress poll(double now, StructureFix& fix) override;

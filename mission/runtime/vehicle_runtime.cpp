@@ -29,7 +29,9 @@ VehicleRuntime::VehicleRuntime(const RuntimeConfig& config, const VehicleDevices
 
 void VehicleRuntime::controlTick(double now) noexcept {
   pipeline_.tick(now);
-  localizer_.recordPose(now, state().sensed.vehicle_pose);
+  if (!localizer_.recordPose(now, state().sensed.vehicle_pose)) {
+    ++refused_poses_;
+  }
 }
 
 uvms::TaskId VehicleRuntime::solverTask(TaskId task) const noexcept {

@@ -33,6 +33,9 @@ class VehicleRuntime final : public TaskInterface,
   void start(double now) { pipeline_.start(now); }
   /// One control tick at `now`; the localizer records the pose. Allocation-free.
   void controlTick(double now) noexcept;
+  /// Ticks whose pose the localizer refused (time not increasing, or a pose
+  /// that is no rigid motion): a sign of a broken clock or navigation.
+  long refusedPoses() const noexcept { return refused_poses_; }
   /// Zero velocities and thrust, then the devices stop.
   void stop() noexcept { pipeline_.stop(); }
 
@@ -86,6 +89,7 @@ class VehicleRuntime final : public TaskInterface,
   std::vector<const JointTrajectory*> trajectories_;
   std::vector<std::string> trajectory_names_;
   StructureFix fix_;
+  long refused_poses_ = 0;
 };
 
 }  // namespace uvms::mission

@@ -254,7 +254,7 @@ class ReplayedThrusters final : public Replayed<uvms::drivers::ThrusterDevice> {
 class ReplayedLocalizer final : public uvms::mission::StructureLocalizer {
  public:
   explicit ReplayedLocalizer(const Cursor& cursor) : cursor_(cursor) {}
-  void recordPose(double, const Eigen::Isometry3d&) noexcept override {}
+  bool recordPose(double, const Eigen::Isometry3d&) noexcept override { return true; }
   void start(double) override {}
   uvms::mission::Progress poll(double, uvms::mission::StructureFix& fix) override {
     if (static_cast<long>(cursor_.tick) < cursor_.recording->fix_tick) {
@@ -344,7 +344,7 @@ BENCHMARK(BM_ControlStackReplay)->Iterations(1)->Unit(benchmark::kMillisecond);
 // Localization plays no part in the tick.
 class NoLocalizer final : public uvms::mission::StructureLocalizer {
  public:
-  void recordPose(double, const Eigen::Isometry3d&) noexcept override {}
+  bool recordPose(double, const Eigen::Isometry3d&) noexcept override { return true; }
   void start(double) override {}
   uvms::mission::Progress poll(double, uvms::mission::StructureFix&) override {
     return uvms::mission::Progress::kRunning;

@@ -44,7 +44,7 @@ class CountingObserver final : public LoopObserver {
 
 class NoLocalizer final : public StructureLocalizer {
  public:
-  void recordPose(double, const Eigen::Isometry3d&) noexcept override {}
+  bool recordPose(double, const Eigen::Isometry3d&) noexcept override { return true; }
   void start(double) override {}
   Progress poll(double, StructureFix&) override { return Progress::kRunning; }
 };

@@ -14,7 +14,10 @@ namespace {
 
 class NoLocalizer final : public StructureLocalizer {
  public:
-  void recordPose(double, const Eigen::Isometry3d&) noexcept override { ++poses; }
+  bool recordPose(double, const Eigen::Isometry3d&) noexcept override {
+    ++poses;
+    return true;
+  }
   void start(double) override {}
   Progress poll(double, StructureFix& fix) override {
     fix.failure = "no camera in this test";
