@@ -14,6 +14,7 @@ uvms_library(uvms_bt ALIAS bt
     expansion.cpp
     factory.cpp
     node.cpp
+    node_reference.cpp
     port.cpp
     recorder.cpp
     replay.cpp

@@ -33,7 +33,7 @@ class Bindings {
   }
   /// The bound T, or nullptr.
   template <typename T>
-  T* find() const noexcept {
+  [[nodiscard]] T* find() const noexcept {
     const auto it = objects_.find(std::type_index(typeid(T)));
     return it == objects_.end() ? nullptr : static_cast<T*>(it->second);
   }

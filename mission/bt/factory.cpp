@@ -16,9 +16,9 @@ NodeCreator creator() {
   return [](const NodeConfig& config) { return std::make_unique<T>(config); };
 }
 
-NodeTypeInfo builtin(const std::string& type, NodeKind kind, std::size_t min_children,
-                     std::size_t max_children, NodeCreator create, std::string description,
-                     std::vector<PortDeclaration> ports = {}) {
+NodeTypeInfo manifest(const std::string& type, NodeKind kind, std::size_t min_children,
+                      std::size_t max_children, NodeCreator create, std::string description,
+                      std::vector<PortDeclaration> ports = {}) {
   NodeTypeInfo info;
   info.type = type;
   info.kind = kind;
@@ -50,22 +50,22 @@ const PortDeclaration* NodeTypeInfo::port(const std::string& name) const {
 }
 
 NodeFactory::NodeFactory() : types_(std::make_shared<TypeRegistry>()) {
-  registerNode(builtin("Sequence", NodeKind::Control, 1, kAny, creator<Sequence>(),
-                       "ticks children in order, resuming at the RUNNING one"));
-  registerNode(builtin("ReactiveSequence", NodeKind::Control, 1, kAny, creator<ReactiveSequence>(),
-                       "ticks children in order from the first one at every tick"));
-  registerNode(builtin("Fallback", NodeKind::Control, 1, kAny, creator<Fallback>(),
-                       "tries children in order until one succeeds, resuming at the RUNNING one"));
-  registerNode(builtin("ReactiveFallback", NodeKind::Control, 1, kAny, creator<ReactiveFallback>(),
-                       "tries children in order from the first one at every tick"));
+  registerNode(manifest("Sequence", NodeKind::Control, 1, kAny, creator<Sequence>(),
+                        "ticks children in order, resuming at the RUNNING one"));
+  registerNode(manifest("ReactiveSequence", NodeKind::Control, 1, kAny, creator<ReactiveSequence>(),
+                        "ticks children in order from the first one at every tick"));
+  registerNode(manifest("Fallback", NodeKind::Control, 1, kAny, creator<Fallback>(),
+                        "tries children in order until one succeeds, resuming at the RUNNING one"));
+  registerNode(manifest("ReactiveFallback", NodeKind::Control, 1, kAny, creator<ReactiveFallback>(),
+                        "tries children in order from the first one at every tick"));
 
   NodeTypeInfo& parallel = registerNode(
-      builtin("Parallel", NodeKind::Control, 1, kAny, creator<Parallel>(),
-              "ticks all unfinished children; success/failure when a threshold is reached",
-              {inputPort<int>("success_threshold", "successes needed; t < 0 means n + 1 + t")
-                   .withDefault(-1),
-               inputPort<int>("failure_threshold", "failures that fail it; t < 0 means n + 1 + t")
-                   .withDefault(1)}));
+      manifest("Parallel", NodeKind::Control, 1, kAny, creator<Parallel>(),
+               "ticks all unfinished children; success/failure when a threshold is reached",
+               {inputPort<int>("success_threshold", "successes needed; t < 0 means n + 1 + t")
+                    .withDefault(-1),
+                inputPort<int>("failure_threshold", "failures that fail it; t < 0 means n + 1 + t")
+                    .withDefault(1)}));
   parallel.check = [](const LiteralView& literals, std::size_t children, Outcomes&) {
     for (const char* port : {"success_threshold", "failure_threshold"}) {
       const int* value = literals.get<int>(port);
@@ -77,16 +77,16 @@ NodeFactory::NodeFactory() : types_(std::make_shared<TypeRegistry>()) {
     }
   };
 
-  registerNode(builtin("Inverter", NodeKind::Decorator, 1, 1, creator<Inverter>(),
-                       "swaps SUCCESS and FAILURE"));
-  registerNode(builtin("ForceSuccess", NodeKind::Decorator, 1, 1, creator<ForceSuccess>(),
-                       "a finished child gives SUCCESS"));
-  registerNode(builtin("ForceFailure", NodeKind::Decorator, 1, 1, creator<ForceFailure>(),
-                       "a finished child gives FAILURE"));
+  registerNode(manifest("Inverter", NodeKind::Decorator, 1, 1, creator<Inverter>(),
+                        "swaps SUCCESS and FAILURE"));
+  registerNode(manifest("ForceSuccess", NodeKind::Decorator, 1, 1, creator<ForceSuccess>(),
+                        "a finished child gives SUCCESS"));
+  registerNode(manifest("ForceFailure", NodeKind::Decorator, 1, 1, creator<ForceFailure>(),
+                        "a finished child gives FAILURE"));
   NodeTypeInfo& timeout =
-      registerNode(builtin("Timeout", NodeKind::Decorator, 1, 1, creator<Timeout>(),
-                           "halts the child and fails when a run lasts `seconds`",
-                           {inputPort<double>("seconds", "mission time allowed per run [s]")}));
+      registerNode(manifest("Timeout", NodeKind::Decorator, 1, 1, creator<Timeout>(),
+                            "halts the child and fails when a run lasts `seconds`",
+                            {inputPort<double>("seconds", "mission time allowed per run [s]")}));
   timeout.check = [](const LiteralView& literals, std::size_t, Outcomes&) {
     const double* seconds = literals.get<double>("seconds");
     if (seconds != nullptr && !(*seconds > 0.0)) {
@@ -94,9 +94,9 @@ NodeFactory::NodeFactory() : types_(std::make_shared<TypeRegistry>()) {
     }
   };
   NodeTypeInfo& delay =
-      registerNode(builtin("Delay", NodeKind::Decorator, 1, 1, creator<Delay>(),
-                           "waits `seconds` before ticking the child",
-                           {inputPort<double>("seconds", "mission time to wait [s]")}));
+      registerNode(manifest("Delay", NodeKind::Decorator, 1, 1, creator<Delay>(),
+                            "waits `seconds` before ticking the child",
+                            {inputPort<double>("seconds", "mission time to wait [s]")}));
   delay.check = [](const LiteralView& literals, std::size_t, Outcomes&) {
     const double* seconds = literals.get<double>("seconds");
     if (seconds != nullptr && !(*seconds >= 0.0)) {
@@ -104,24 +104,24 @@ NodeFactory::NodeFactory() : types_(std::make_shared<TypeRegistry>()) {
     }
   };
   NodeTypeInfo& repeat =
-      registerNode(builtin("Repeat", NodeKind::Decorator, 1, 1, creator<Repeat>(),
-                           "runs the child to success num_cycles times, one run per tick at most",
-                           {inputPort<int>("num_cycles", "successful runs required")}));
+      registerNode(manifest("Repeat", NodeKind::Decorator, 1, 1, creator<Repeat>(),
+                            "runs the child to success num_cycles times, one run per tick at most",
+                            {inputPort<int>("num_cycles", "successful runs required")}));
   repeat.check = [](const LiteralView& literals, std::size_t, Outcomes&) {
     requireAtLeast(literals, "num_cycles", 1);
   };
   NodeTypeInfo& retry = registerNode(
-      builtin("RetryUntilSuccessful", NodeKind::Decorator, 1, 1, creator<RetryUntilSuccessful>(),
-              "retries a failing child, one attempt per tick, up to num_attempts",
-              {inputPort<int>("num_attempts", "attempts before giving up")}));
+      manifest("RetryUntilSuccessful", NodeKind::Decorator, 1, 1, creator<RetryUntilSuccessful>(),
+               "retries a failing child, one attempt per tick, up to num_attempts",
+               {inputPort<int>("num_attempts", "attempts before giving up")}));
   retry.check = [](const LiteralView& literals, std::size_t, Outcomes&) {
     requireAtLeast(literals, "num_attempts", 1);
   };
-  registerNode(builtin("RepeatUntilFailure", NodeKind::Decorator, 1, 1,
-                       creator<RepeatUntilFailure>(),
-                       "re-runs the child while it succeeds; SUCCESS when it fails"));
-  registerNode(builtin("SubTree", NodeKind::SubTree, 0, 0, creator<SubTreeNode>(),
-                       "runs the tree named by `tree` with its ports remapped"));
+  registerNode(manifest("RepeatUntilFailure", NodeKind::Decorator, 1, 1,
+                        creator<RepeatUntilFailure>(),
+                        "re-runs the child while it succeeds; SUCCESS when it fails"));
+  registerNode(manifest("SubTree", NodeKind::SubTree, 0, 0, creator<SubTreeNode>(),
+                        "runs the tree named by `tree` with its ports remapped"));
 }
 
 NodeTypeInfo& NodeFactory::registerNode(NodeTypeInfo info) {
@@ -143,25 +143,17 @@ NodeTypeInfo& NodeFactory::registerNode(NodeTypeInfo info) {
   return ref;
 }
 
-NodeTypeInfo& NodeFactory::registerAction(const std::string& type,
+NodeTypeInfo& NodeFactory::registerAction(const std::string& type, std::string description,
                                           std::vector<PortDeclaration> ports, NodeCreator create) {
-  NodeTypeInfo info;
-  info.type = type;
-  info.kind = NodeKind::Action;
-  info.ports = std::move(ports);
-  info.create = std::move(create);
-  return registerNode(std::move(info));
+  return registerNode(manifest(type, NodeKind::Action, 0, 0, std::move(create),
+                               std::move(description), std::move(ports)));
 }
 
-NodeTypeInfo& NodeFactory::registerCondition(const std::string& type,
+NodeTypeInfo& NodeFactory::registerCondition(const std::string& type, std::string description,
                                              std::vector<PortDeclaration> ports,
                                              NodeCreator create) {
-  NodeTypeInfo info;
-  info.type = type;
-  info.kind = NodeKind::Condition;
-  info.ports = std::move(ports);
-  info.create = std::move(create);
-  return registerNode(std::move(info));
+  return registerNode(manifest(type, NodeKind::Condition, 0, 0, std::move(create),
+                               std::move(description), std::move(ports)));
 }
 
 std::shared_ptr<const NodeTypeInfo> NodeFactory::find(const std::string& type) const {

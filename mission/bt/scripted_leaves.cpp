@@ -70,14 +70,14 @@ void scriptOutcomes(const LiteralView& literals, Outcomes& outcomes, bool condit
 void registerScriptedLeaves(NodeFactory& factory) {
   const auto statuses = inputPort<StatusList>(
       "statuses", "results of the 1st, 2nd, ... tick, comma-separated; the last repeats");
-  NodeTypeInfo& action = factory.registerAction<ScriptedAction>("ScriptedAction", {statuses});
-  action.description = "plays a scripted list of results, one per tick; counts its halts";
+  NodeTypeInfo& action = factory.registerAction<ScriptedAction>(
+      "ScriptedAction", {statuses},
+      "plays a scripted list of results, one per tick; counts its halts");
   action.check = [](const LiteralView& literals, std::size_t, Outcomes& outcomes) {
     scriptOutcomes(literals, outcomes, false);
   };
-  NodeTypeInfo& condition =
-      factory.registerCondition<ScriptedCondition>("ScriptedCondition", {statuses});
-  condition.description = "plays a scripted list of SUCCESS/FAILURE, one per tick";
+  NodeTypeInfo& condition = factory.registerCondition<ScriptedCondition>(
+      "ScriptedCondition", {statuses}, "plays a scripted list of SUCCESS/FAILURE, one per tick");
   condition.check = [](const LiteralView& literals, std::size_t, Outcomes& outcomes) {
     scriptOutcomes(literals, outcomes, true);
   };

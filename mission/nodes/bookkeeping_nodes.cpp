@@ -31,11 +31,11 @@ class SetPhase final : public bt::ActionNode {
 }  // namespace
 
 void registerBookkeepingNodes(bt::NodeFactory& factory) {
-  markInstantaneous(
-      factory.registerAction("SetPhase", {inputPort<std::string>("phase", "mission phase name")},
-                             [](const bt::NodeConfig& c) {
-                               return std::make_unique<SetPhase>(c, c.bound<MissionBookkeeping>());
-                             }));
+  markInstantaneous(factory.registerAction(
+      "SetPhase", "reports the mission phase (progress display, summary, telemetry)",
+      {inputPort<std::string>("phase", "mission phase name")}, [](const bt::NodeConfig& c) {
+        return std::make_unique<SetPhase>(c, c.bound<MissionBookkeeping>());
+      }));
 }
 
 }  // namespace uvms::mission

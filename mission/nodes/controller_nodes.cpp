@@ -92,7 +92,7 @@ class FollowManipulatorTrajectory final : public TimedAction {
 
 void registerControllerNodes(bt::NodeFactory& factory) {
   markInstantaneous(factory.registerAction(
-      "SwitchControllers",
+      "SwitchControllers", "stops and starts joint controllers atomically",
       {inputPort<std::string>("start", "comma-separated controller names")
            .withDefault(std::string())
            .literalOnly(),
@@ -104,6 +104,8 @@ void registerControllerNodes(bt::NodeFactory& factory) {
       }));
   markBoundedByTimeout(factory.registerAction(
       "FollowManipulatorTrajectory",
+      "runs a predefined trajectory on an arm's trajectory controller until it ends; "
+      "cancels it at the timeout",
       {inputPort<std::string>("arm", "eca or bravo").literalOnly(),
        inputPort<std::string>("trajectory", "predefined trajectory name").literalOnly(),
        inputPort<double>("timeout", "[s]").withDefault(60.0)},

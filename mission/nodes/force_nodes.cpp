@@ -51,11 +51,14 @@ class SetFeedForward final : public bt::ActionNode {
 }  // namespace
 
 void registerForceNodes(bt::NodeFactory& factory) {
-  markInstantaneous(factory.registerAction("TareForceSensor", {}, [](const bt::NodeConfig& c) {
-    return std::make_unique<TareForceSensor>(c, c.bound<ForceInterface>());
-  }));
+  markInstantaneous(factory.registerAction(
+      "TareForceSensor", "zeroes the probe's force sensor at its next reading", {},
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<TareForceSensor>(c, c.bound<ForceInterface>());
+      }));
   auto& feed_forward = factory.registerAction(
-      "SetFeedForward", {inputPort<double>("factor", "share of the reaction compensated, [0, 1]")},
+      "SetFeedForward", "sets the share of the probe reaction the thrusters cancel",
+      {inputPort<double>("factor", "share of the reaction compensated, [0, 1]")},
       [](const bt::NodeConfig& c) {
         return std::make_unique<SetFeedForward>(c, c.bound<ForceInterface>());
       });

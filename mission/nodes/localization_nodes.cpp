@@ -92,6 +92,8 @@ class IsSetpointsStackEmpty final : public bt::ConditionNode {
 void registerLocalizationNodes(bt::NodeFactory& factory) {
   markBoundedByTimeout(factory.registerAction(
       "LocalizeStructure",
+      "localizes the structure from the camera: the magnet attach pose and the probe "
+      "setpoints",
       {outputPort<Eigen::Isometry3d>("attach", "magnet attach pose, NED"),
        outputPort<PoseStack>("probes", "probe setpoints, back() first"),
        inputPort<double>("timeout", "[s]").withDefault(60.0)},
@@ -100,13 +102,16 @@ void registerLocalizationNodes(bt::NodeFactory& factory) {
       }));
   markInstantaneous(factory.registerAction(
       "PopSetpoint",
+      "pops the top of `stack` into `setpoint` and reports the probe point; fails when the "
+      "stack is empty",
       {inoutPort<PoseStack>("stack", "setpoint stack"),
        outputPort<Eigen::Isometry3d>("setpoint", "the popped top")},
       [](const bt::NodeConfig& c) {
         return std::make_unique<PopSetpoint>(c, c.bound<MissionBookkeeping>());
       }));
   factory.registerCondition<IsSetpointsStackEmpty>(
-      "IsSetpointsStackEmpty", {inputPort<PoseStack>("stack", "setpoint stack")});
+      "IsSetpointsStackEmpty", {inputPort<PoseStack>("stack", "setpoint stack")},
+      "`stack` is empty");
 }
 
 }  // namespace uvms::mission

@@ -70,15 +70,20 @@ void registerMagnetNodes(bt::NodeFactory& factory) {
   const std::vector<bt::PortDeclaration> ports = {
       inputPort<double>("tolerance", "[m]").withDefault(0.002),
       inputPort<double>("timeout", "[s]").withDefault(20.0)};
-  markBoundedByTimeout(factory.registerAction("ExtendMagnet", ports, [](const bt::NodeConfig& c) {
-    return std::make_unique<MovePiston>(c, c.bound<MagnetInterface>(), true);
-  }));
-  markBoundedByTimeout(factory.registerAction("RetractMagnet", ports, [](const bt::NodeConfig& c) {
-    return std::make_unique<MovePiston>(c, c.bound<MagnetInterface>(), false);
-  }));
+  markBoundedByTimeout(factory.registerAction(
+      "ExtendMagnet", "drives the magnet piston to its upper limit and waits until it is there",
+      ports, [](const bt::NodeConfig& c) {
+        return std::make_unique<MovePiston>(c, c.bound<MagnetInterface>(), true);
+      }));
+  markBoundedByTimeout(factory.registerAction(
+      "RetractMagnet", "drives the magnet piston to its lower limit and waits until it is there",
+      ports, [](const bt::NodeConfig& c) {
+        return std::make_unique<MovePiston>(c, c.bound<MagnetInterface>(), false);
+      }));
   factory
       .registerCondition(
           "MagnetContactDetected",
+          "the docking impact: the filtered surge acceleration is below `threshold` (Fig. 16)",
           {inputPort<double>("threshold", "filtered surge acceleration threshold [m/s^2], < 0")},
           [](const bt::NodeConfig& c) {
             return std::make_unique<MagnetContactDetected>(c, c.bound<VehicleInterface>());

@@ -46,6 +46,7 @@ using TrajectoryId = Handle<struct TrajectoryTag>;  ///< a predefined trajectory
 using BodyTwist = Eigen::Matrix<double, 6, 1>;
 
 /// State of a robot activity an action waits on.
+/// Functions returning it are [[nodiscard]].
 enum class Progress { kRunning, kSucceeded, kFailed };
 
 /// A task's tracking state, as the task-priority solver reports it.
@@ -82,7 +83,7 @@ class TaskInterface {
  public:
   virtual ~TaskInterface() = default;
   /// The task called `name`, or nullopt when the hierarchy has none.
-  virtual std::optional<TaskId> findTask(std::string_view name) const = 0;
+  [[nodiscard]] virtual std::optional<TaskId> findTask(std::string_view name) const = 0;
   virtual CommandOutcome setTaskEnabled(TaskId task, bool enabled) = 0;
   /// Target pose of a pose / position / heading task, in NED.
   virtual CommandOutcome setTaskTarget(TaskId task, const Eigen::Isometry3d& target) = 0;
@@ -95,16 +96,17 @@ class TaskInterface {
 class ArmsInterface {
  public:
   virtual ~ArmsInterface() = default;
-  virtual std::optional<ControllerId> findController(std::string_view name) const = 0;
+  [[nodiscard]] virtual std::optional<ControllerId> findController(std::string_view name) const = 0;
   /// Stops `stop` and starts `start` atomically; refused as a whole.
   virtual CommandOutcome switchControllers(const std::vector<ControllerId>& start,
                                            const std::vector<ControllerId>& stop) = 0;
-  virtual std::optional<ArmId> findArm(std::string_view name) const = 0;
+  [[nodiscard]] virtual std::optional<ArmId> findArm(std::string_view name) const = 0;
   /// The trajectory called `name` of `arm`, or nullopt.
-  virtual std::optional<TrajectoryId> findTrajectory(ArmId arm, std::string_view name) const = 0;
+  [[nodiscard]] virtual std::optional<TrajectoryId> findTrajectory(ArmId arm,
+                                                                   std::string_view name) const = 0;
   /// Starts `trajectory` on the arm's trajectory controller.
   virtual CommandOutcome startTrajectory(ArmId arm, TrajectoryId trajectory) = 0;
-  virtual Progress trajectoryProgress(ArmId arm) const = 0;
+  [[nodiscard]] virtual Progress trajectoryProgress(ArmId arm) const = 0;
   /// Stops the trajectory (the arm holds where it is).
   virtual CommandOutcome cancelTrajectory(ArmId arm) = 0;
 };
@@ -154,7 +156,7 @@ class LocalizationInterface {
   virtual ~LocalizationInterface() = default;
   /// Forgets previous observations and starts collecting new ones.
   virtual void startLocalization() = 0;
-  virtual Progress localizationProgress() = 0;
+  [[nodiscard]] virtual Progress localizationProgress() = 0;
   /// Valid once localizationProgress() returned kSucceeded or kFailed.
   virtual const StructureFix& structureFix() const = 0;
 };

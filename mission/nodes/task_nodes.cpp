@@ -181,6 +181,9 @@ class SetVehicleVelocity final : public bt::ActionNode {
 void registerTaskNodes(bt::NodeFactory& factory) {
   markBoundedByTimeout(factory.registerAction(
       "GoToPose",
+      "sets `task`'s target to target * Translation(offset) (offset in the target's frame), "
+      "enables it, and succeeds when the task's position and orientation errors are within "
+      "the tolerances; fails at the timeout",
       {inputPort<std::string>("task", "task-priority task to drive").literalOnly(),
        inputPort<Eigen::Isometry3d>("target", "pose in NED"),
        inputPort<Eigen::Vector3d>("offset", "goal offset in the target's frame [m]")
@@ -193,6 +196,9 @@ void registerTaskNodes(bt::NodeFactory& factory) {
       }));
   markBoundedByTimeout(factory.registerAction(
       "GoToCompliantPose",
+      "touches with the adaptive admittance: succeeds when force and position have been "
+      "within tolerance for settle_time (at the tree's and at every control tick); ends the "
+      "touch on exit",
       {inputPort<Eigen::Isometry3d>("target", "probe-tip pose on the surface, NED"),
        inputPort<double>("force", "desired contact force [N]"),
        inputPort<double>("force_tolerance", "[N]").withDefault(2.0),
@@ -203,7 +209,7 @@ void registerTaskNodes(bt::NodeFactory& factory) {
         return std::make_unique<GoToCompliantPose>(c, c.bound<ForceInterface>());
       }));
   markInstantaneous(
-      factory.registerAction("SwitchTasks",
+      factory.registerAction("SwitchTasks", "disables, then enables, task-priority tasks by name",
                              {inputPort<std::string>("enable", "comma-separated task names")
                                   .withDefault(std::string())
                                   .literalOnly(),
@@ -215,6 +221,8 @@ void registerTaskNodes(bt::NodeFactory& factory) {
                              }));
   markInstantaneous(factory.registerAction(
       "SetVehicleVelocity",
+      "sets the vehicle velocity task's feed-forward twist and enables the task (disables it "
+      "for a zero twist)",
       {inputPort<Eigen::VectorXd>("twist", "body twist feed-forward [m/s, rad/s]")
            .withDefault(Eigen::VectorXd(Eigen::VectorXd::Zero(6))),
        inputPort<std::string>("task", "the vehicle velocity task")

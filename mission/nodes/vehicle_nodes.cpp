@@ -187,17 +187,18 @@ class Surface final : public TimedAction {
 void registerVehicleNodes(bt::NodeFactory& factory) {
   markInstantaneous(factory.registerAction(
       "SetVehicleControlMode",
+      "puts the listed DOFs in velocity control, the others in thrust mode",
       {inputPort<std::string>("velocity_dofs", "velocity-controlled DOFs, e.g. \"heave\"")},
       [](const bt::NodeConfig& c) {
         return std::make_unique<SetVehicleControlMode>(c, c.bound<VehicleInterface>());
       }));
   markInstantaneous(factory.registerAction(
-      "RecordVehiclePose", {outputPort<Eigen::Isometry3d>("pose", "the vehicle pose now")},
-      [](const bt::NodeConfig& c) {
+      "RecordVehiclePose", "writes the vehicle pose to `pose`",
+      {outputPort<Eigen::Isometry3d>("pose", "the vehicle pose now")}, [](const bt::NodeConfig& c) {
         return std::make_unique<RecordVehiclePose>(c, c.bound<VehicleInterface>());
       }));
   factory.registerCondition(
-      "IsAttached",
+      "IsAttached", "the vehicle is within max_drift of where it docked",
       {inputPort<Eigen::Isometry3d>("docked_pose", "vehicle pose recorded at docking"),
        inputPort<double>("max_drift", "[m]").withDefault(0.1)},
       [](const bt::NodeConfig& c) {
@@ -206,6 +207,8 @@ void registerVehicleNodes(bt::NodeFactory& factory) {
   markBoundedByTimeout(
       factory.registerAction(
           "TestAttachment",
+          "pushes with the vehicle velocity task for `duration`; succeeds if the vehicle moved "
+          "less than max_drift (a held magnet keeps it in place)",
           {inputPort<double>("surge_velocity", "backwards push [m/s]").withDefault(-0.1),
            inputPort<double>("duration", "push duration [s]").withDefault(3.0),
            inputPort<double>("max_drift", "[m]").withDefault(0.05),
@@ -218,7 +221,7 @@ void registerVehicleNodes(bt::NodeFactory& factory) {
           }),
       "duration");
   markBoundedByTimeout(factory.registerAction(
-      "Surface",
+      "Surface", "rises to `depth`, holding the horizontal position and heading",
       {inputPort<double>("depth", "target depth [m]").withDefault(0.5),
        inputPort<double>("tolerance", "[m]").withDefault(0.3),
        inputPort<double>("timeout", "[s]").withDefault(120.0),

@@ -12,6 +12,11 @@ uvms_pytest(bt_tools FILE test_bt_tools.py
 add_test(NAME bt_run_demo COMMAND bt_run ${CMAKE_CURRENT_SOURCE_DIR}/data/demo.yaml)
 set_tests_properties(bt_run_demo PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "3 Demo/mission/guarded/Timeout/approach RUNNING->IDLE \\(halted\\)")
+# docs/nodes.md is generated from the registrations; stale means failed.
+add_test(NAME bt_node_reference_doc COMMAND ${CMAKE_COMMAND}
+  -DBT_CHECK=$<TARGET_FILE:bt_check> -DDOC=${PROJECT_SOURCE_DIR}/docs/nodes.md
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_node_reference.cmake)
+set_tests_properties(bt_node_reference_doc PROPERTIES LABELS unit)
 add_test(NAME bt_check_bad COMMAND bt_check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad.yaml)
 set_tests_properties(bt_check_bad PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "3 error\\(s\\), 1 warning\\(s\\)")

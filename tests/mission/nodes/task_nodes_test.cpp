@@ -66,6 +66,25 @@ TEST(GoToPose, AnUnknownTaskFailsTheLoad) {
   EXPECT_THAT(error, ::testing::HasSubstr("port 'task': no task 'nope'"));
 }
 
+// Registering needs no robot; building does: without bindings the load
+// fails naming the node and the interface it needs.
+TEST(GoToPose, BuildingWithoutARobotFailsTheLoad) {
+  bt::NodeFactory factory;
+  registerMissionNodes(factory);
+  ManualClock clock;
+  try {
+    bt::buildTree(bt::parseDocument(singleNodeTree(std::string("{type: GoToPose, ports: {task: "
+                                                               "auv_position, target: ") +
+                                                   kTargetPose + "}}"),
+                                    "test.yaml"),
+                  factory, clock);
+    FAIL() << "built without a robot";
+  } catch (const bt::TreeError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("T/GoToPose (GoToPose): no "
+                                               "uvms::mission::TaskInterface is bound"));
+  }
+}
+
 TEST(GoToPose, ATaskNameMustBeALiteral) {
   const std::string error = testing::loadError(singleNodeTree(
       std::string("{type: GoToPose, ports: {task: \"{name}\", target: ") + kTargetPose + "}}",
