@@ -1,8 +1,4 @@
-# Executables: one folder per app.
-file(GLOB app_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT app_dirs)
-foreach(dir ${app_dirs})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+# Executables: one folder per app (apps/config holds their default YAML).
+foreach(dir bt_check bt_run common telemetry uvms_hw uvms_kin uvms_localize uvms_mission uvms_tp)
+  add_subdirectory(${dir})
 endforeach()

@@ -1,17 +1,22 @@
-# uvms::drivers — thin I/O to the world, one folder per transport or device,
-# and the simulator that implements the same interfaces. The device
-# interfaces themselves are header-only (drivers/interfaces).
-set(driver_parts)
-foreach(part can serial vision sim)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    list(APPEND driver_parts ${part})
-  endif()
-endforeach()
+# drivers — thin I/O to the world, one library per seam. Each folder lists its
+# sources under the library they belong to:
+#   uvms::transports  byte and CAN transports (serial port, UDP, SocketCAN,
+#                     slcan), their configuration, the CAN bus fan-out and
+#                     candump logs                      can/, serial/, common/
+#   uvms::drivers     the device drivers over them: Reach Bravo 7 (BPL),
+#                     DroneCAN thrusters, CiA 402 drives can/, serial/, common/
+#   uvms::vision      camera model, OpenCV capture, AprilTag detection and
+#                     frame recordings                  vision/
+#   uvms::hardware    every real device built from the hardware YAML hardware/
+#   uvms::sim         the simulator behind the same device interfaces  sim/
+# The device interfaces themselves are header-only (drivers/interfaces), so
+# the mission depends on no driver library for them.
+uvms_library(uvms_transports ALIAS transports DEPS uvms::core)
+uvms_library(uvms_drivers ALIAS drivers DEPS uvms::transports uvms::core)
 
-if(driver_parts)
-  uvms_library(uvms_drivers ALIAS drivers
-    DEPS uvms::core ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils Threads::Threads)
-  foreach(part ${driver_parts})
-    add_subdirectory(${part})
-  endforeach()
-endif()
+add_subdirectory(common)
+add_subdirectory(can)
+add_subdirectory(serial)
+add_subdirectory(vision)
+add_subdirectory(hardware)
+add_subdirectory(sim)

@@ -5,7 +5,5 @@ uvms_library(uvms_core ALIAS core
 target_include_directories(uvms_core SYSTEM PUBLIC ${urdfdom_INCLUDE_DIRS})
 
 foreach(part config model kinematics tp force vehicle control localization)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()

@@ -2,6 +2,6 @@
 # uvms::mission — the mission nodes bound to the robot (nodes/) and the
 # vehicle runtime that implements the robot over the control stack (runtime/).
 add_subdirectory(bt)
-uvms_library(uvms_mission ALIAS mission DEPS uvms::bt uvms::drivers uvms::core)
+uvms_library(uvms_mission ALIAS mission DEPS uvms::bt uvms::vision uvms::core)
 add_subdirectory(nodes)
 add_subdirectory(runtime)

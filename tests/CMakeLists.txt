@@ -52,12 +52,10 @@ add_subdirectory(support)
 foreach(dir
     libuvms/config libuvms/model libuvms/kinematics libuvms/tp libuvms/force libuvms/vehicle
     libuvms/control libuvms/localization
-    drivers/can drivers/serial drivers/vision drivers/sim
+    drivers/can drivers/serial drivers/hardware drivers/vision drivers/sim
     mission/bt mission/nodes mission/runtime mission/trees
     apps interop e2e)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  add_subdirectory(${dir})
 endforeach()
 
 # Installing and building a downstream project needs a native toolchain.

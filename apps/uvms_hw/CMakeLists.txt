@@ -1,1 +1,1 @@
-uvms_executable(uvms_hw SOURCES main.cpp bringup.cpp DEPS uvms::drivers uvms::core uvms_app_common)
+uvms_executable(uvms_hw SOURCES main.cpp bringup.cpp DEPS uvms::hardware uvms::core uvms_app_common)

@@ -3,7 +3,7 @@
 #include "drivers/can/slcan_codec.hpp"
 #include "drivers/can/slcan_transport.hpp"
 #include "drivers/can/socketcan_transport.hpp"
-#include "drivers/serial/config_int.hpp"
+#include "drivers/common/config_int.hpp"
 #include "drivers/serial/serial_port.hpp"
 
 namespace uvms::drivers {

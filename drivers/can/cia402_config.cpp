@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "drivers/serial/config_int.hpp"
+#include "drivers/common/config_int.hpp"
 
 namespace uvms::drivers {
 

@@ -5,7 +5,7 @@
 #include <set>
 #include <stdexcept>
 
-#include "drivers/serial/config_int.hpp"
+#include "drivers/common/config_int.hpp"
 
 namespace uvms::drivers {
 

@@ -1,11 +1,12 @@
-# drivers/serial: byte transports (POSIX serial port, UDP), the Blueprint
-# Lab BPL codec and the Reach Bravo 7 arm and wrist FT sensor drivers.
-target_sources(uvms_drivers PRIVATE
+# drivers/serial: byte transports (POSIX serial port, UDP) and their
+# configuration (transports); the Blueprint Lab BPL protocol and the Reach
+# Bravo 7 arm and wrist FT sensor drivers (drivers).
+target_sources(uvms_transports PRIVATE
   transport_error.cpp
   serial_port.cpp
   udp_transport.cpp
-  transport_config.cpp
-  config_int.cpp
+  transport_config.cpp)
+target_sources(uvms_drivers PRIVATE
   cobs.cpp
   bpl_crc8.cpp
   bpl_codec.cpp

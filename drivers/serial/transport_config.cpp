@@ -1,6 +1,6 @@
 #include "drivers/serial/transport_config.hpp"
 
-#include "drivers/serial/config_int.hpp"
+#include "drivers/common/config_int.hpp"
 #include "drivers/serial/serial_port.hpp"
 #include "drivers/serial/transport_error.hpp"
 #include "drivers/serial/udp_transport.hpp"

@@ -1,16 +1,22 @@
-target_sources(uvms_drivers PRIVATE marker_renderer.cpp)
-target_sources(uvms_drivers PRIVATE
-  cylinder_surface.cpp
-  joint_servo.cpp
-  magnet.cpp
-  mass_properties.cpp
-  penalty_contact.cpp
-  plant.cpp
-  plant_parameters.cpp
-  scenario.cpp
-  sim_camera.cpp
-  sim_joint_device.cpp
-  sim_sensor_devices.cpp
-  simulator.cpp
-  thruster_model.cpp
-  vehicle_dynamics.cpp)
+# uvms::sim — the simulated vehicle, arms, magnet and sensors behind the
+# device interfaces, with the marker renderer of its camera. It links no
+# real driver: only the camera model of uvms::vision.
+uvms_library(uvms_sim ALIAS sim
+  SOURCES
+    cylinder_surface.cpp
+    joint_servo.cpp
+    magnet.cpp
+    marker_renderer.cpp
+    mass_properties.cpp
+    penalty_contact.cpp
+    plant.cpp
+    plant_parameters.cpp
+    scenario.cpp
+    sim_camera.cpp
+    sim_joint_device.cpp
+    sim_sensor_devices.cpp
+    simulator.cpp
+    thruster_model.cpp
+    vehicle_dynamics.cpp
+  DEPS uvms::vision uvms::core ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils
+    Threads::Threads)

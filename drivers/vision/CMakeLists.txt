@@ -1,1 +1,5 @@
-target_sources(uvms_drivers PRIVATE camera_model.cpp frame_recording.cpp opencv_camera.cpp tag_detector.cpp)
+# uvms::vision — the camera's calibration, OpenCV capture, AprilTag detection
+# and frame recordings. The simulator renders through the same camera model.
+uvms_library(uvms_vision ALIAS vision
+  SOURCES camera_model.cpp frame_recording.cpp opencv_camera.cpp tag_detector.cpp
+  DEPS uvms::core ${OpenCV_LIBS} apriltag::apriltag)

@@ -1,4 +1,4 @@
-uvms_gtest(uvms_localize_test SOURCES uvms_localize_test.cpp DEPS uvms::drivers)
+uvms_gtest(uvms_localize_test SOURCES uvms_localize_test.cpp DEPS uvms::vision uvms::sim)
 # The test runs the app through std::system; in a cross build it needs the
 # emulator that ctest puts in front of the test itself.
 string(JOIN " " uvms_localize_command ${CMAKE_CROSSCOMPILING_EMULATOR} "$<TARGET_FILE:uvms_localize>")

@@ -1,1 +1,1 @@
-uvms_benchmark(bench_mission SOURCES mission_benchmark.cpp DEPS uvms::mission)
+uvms_benchmark(bench_mission SOURCES mission_benchmark.cpp DEPS uvms::mission uvms::sim)

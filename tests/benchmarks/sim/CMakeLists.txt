@@ -1,1 +1,1 @@
-uvms_benchmark(bench_sim SOURCES sim_benchmark.cpp DEPS uvms::drivers)
+uvms_benchmark(bench_sim SOURCES sim_benchmark.cpp DEPS uvms::sim)

@@ -1,7 +1,7 @@
+uvms_gtest(serial_transports_test SOURCES transports_test.cpp DEPS uvms::transports util)
 uvms_gtest(bpl_codec_test SOURCES bpl_codec_test.cpp DEPS uvms::drivers)
 uvms_gtest(bpl_parser_test SOURCES bpl_parser_test.cpp DEPS uvms::drivers)
 uvms_gtest(joint_unwrap_test SOURCES joint_unwrap_test.cpp DEPS uvms::drivers)
 uvms_gtest(bravo_arm_test SOURCES bravo_arm_test.cpp DEPS uvms::drivers)
 uvms_gtest(bravo_ft_sensor_test SOURCES bravo_ft_sensor_test.cpp DEPS uvms::drivers)
 uvms_gtest(bravo_config_test SOURCES bravo_config_test.cpp DEPS uvms::drivers)
-uvms_gtest(serial_transports_test SOURCES transports_test.cpp DEPS uvms::drivers util)

@@ -1,4 +1,4 @@
-#include "drivers/serial/config_int.hpp"
+#include "drivers/common/config_int.hpp"
 
 namespace uvms::drivers {
 

@@ -1,0 +1,3 @@
+# uvms::hardware — every real device of the vehicle (Bravo over BPL, DroneCAN
+# thrusters and CiA 402 drives over CAN) opened from the hardware YAML.
+uvms_library(uvms_hardware ALIAS hardware SOURCES vehicle_hardware.cpp DEPS uvms::drivers)
