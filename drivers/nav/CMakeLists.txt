@@ -10,4 +10,5 @@ uvms_library(uvms_nav ALIAS nav
     nav_sensor_config.cpp
     dvl_driver.cpp
     nmea_nav_driver.cpp
+    ins_nmea_driver.cpp
   DEPS uvms::core uvms::drivers)

@@ -26,10 +26,17 @@ NavSensorConfig parseLink(const ConfigNode& node, std::vector<std::string> extra
   return link;
 }
 
+// The local NED frame's origin of GPS fixes and INS positions.
+void parseOrigin(const ConfigNode& origin, NmeaDriverConfig& c) {
+  origin.expectOnly({"latitude", "longitude"});
+  c.origin_latitude = origin.getInRange("latitude", -90.0, 90.0);
+  c.origin_longitude = origin.getInRange("longitude", -180.0, 180.0);
+}
+
 }  // namespace
 
 NavSensorsConfig NavSensorsConfig::fromConfig(const ConfigNode& node) {
-  node.expectOnly({"dvl", "ahrs", "gps", "depth"});
+  node.expectOnly({"dvl", "ahrs", "gps", "depth", "ins"});
   NavSensorsConfig c;
   if (const auto dvl = node.optional("dvl")) {
     DvlDriverConfig d;
@@ -45,10 +52,7 @@ NavSensorsConfig NavSensorsConfig::fromConfig(const ConfigNode& node) {
   if (const auto gps = node.optional("gps")) {
     NmeaDriverConfig g;
     g.link = parseLink(*gps, {"origin", "fix_stddev"}, false);
-    const ConfigNode origin = (*gps)["origin"];
-    origin.expectOnly({"latitude", "longitude"});
-    g.origin_latitude = origin.getInRange("latitude", -90.0, 90.0);
-    g.origin_longitude = origin.getInRange("longitude", -180.0, 180.0);
+    parseOrigin((*gps)["origin"], g);
     g.fix_stddev = gps->getInRange("fix_stddev", 1e-3, 1000.0);
     c.gps = g;
   }
@@ -58,6 +62,13 @@ NavSensorsConfig NavSensorsConfig::fromConfig(const ConfigNode& node) {
     p.water_density = depth->getInRange("water_density", 990.0, 1050.0);
     p.atmospheric_pressure = depth->getInRange("atmospheric_pressure", 8e4, 1.1e5);
     c.depth = p;
+  }
+  if (const auto ins = node.optional("ins")) {
+    NmeaDriverConfig i;
+    i.link = parseLink(*ins, {"origin", "timeout"}, false);
+    parseOrigin((*ins)["origin"], i);
+    i.timeout = ins->getInRange("timeout", 1e-3, 60.0);
+    c.ins = i;
   }
   return c;
 }

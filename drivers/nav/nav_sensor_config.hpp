@@ -8,6 +8,8 @@
 //           origin: {latitude: deg, longitude: deg}, fix_stddev: m}
 //   depth: {transport: {...}, format: nmea, latency: s,
 //           water_density: kg/m^3, atmospheric_pressure: Pa}
+//   ins:   {transport: {...}, format: nmea, latency: s,
+//           origin: {latitude: deg, longitude: deg}, timeout: s}   (INS mode)
 // Where each sensor is mounted is the filter's business (filter.<source>.mount).
 
 #include <optional>
@@ -47,6 +49,8 @@ struct NmeaDriverConfig {
   double water_density = 1025.0;
   double atmospheric_pressure = 101325.0;
   double gravity = 9.81;
+  /// INS mode: [s] a part of the solution older than this invalidates it.
+  double timeout = 1.0;
 };
 
 /// All sensors; absent ones are not connected.
@@ -55,6 +59,8 @@ struct NavSensorsConfig {
   std::optional<NmeaDriverConfig> ahrs;
   std::optional<NmeaDriverConfig> gps;
   std::optional<NmeaDriverConfig> depth;
+  /// INS mode: an external INS's solution replaces the filter.
+  std::optional<NmeaDriverConfig> ins;
 
   /// Reads the `sensors:` map; unknown, missing or out-of-range keys are
   /// ConfigErrors naming file, line and key.

@@ -125,6 +125,13 @@ NmeaKind nmeaKind(const NmeaSentence& s) noexcept {
     return NmeaKind::kPashr;
   if (s.address == "PRDID")
     return NmeaKind::kPrdid;
+  if (s.address == "PSXN" && s.field_count > 0) {
+    if (s.fields[0] == "23")
+      return NmeaKind::kPsxn23;
+    if (s.fields[0] == "24")
+      return NmeaKind::kPsxn24;
+    return NmeaKind::kUnknown;
+  }
   if (s.address.size() != 5 || s.address[0] == 'P')
     return NmeaKind::kUnknown;
   if (endsWith(s.address, "HDT"))
@@ -246,6 +253,39 @@ NmeaDecode decodePrdid(const NmeaSentence& s, NmeaAttitude& out) noexcept {
   }
   out.heave = out.roll_sd = out.pitch_sd = out.heading_sd = 0.0;
   return NmeaDecode::kOk;
+}
+
+NmeaDecode decodePsxn23(const NmeaSentence& s, NmeaAttitude& out) noexcept {
+  if (s.field_count < 5 || s.fields[0] != "23" || !number(s.fields[1], out.roll_deg) ||
+      !number(s.fields[2], out.pitch_deg) || !number(s.fields[3], out.heading_deg) ||
+      !optionalNumber(s.fields[4], 0.0, out.heave) || std::abs(out.roll_deg) > 180.0 ||
+      std::abs(out.pitch_deg) > 90.0 || out.heading_deg < 0.0 || out.heading_deg > 360.0) {
+    return NmeaDecode::kMalformed;
+  }
+  out.roll_sd = out.pitch_sd = out.heading_sd = 0.0;
+  return NmeaDecode::kOk;
+}
+
+NmeaDecode decodePsxn24(const NmeaSentence& s, NmeaRates& out) noexcept {
+  if (s.field_count < 5 || s.fields[0] != "24" || !number(s.fields[1], out.roll_rate_deg_s) ||
+      !number(s.fields[2], out.pitch_rate_deg_s) || !number(s.fields[3], out.yaw_rate_deg_s) ||
+      !number(s.fields[4], out.vertical_velocity)) {
+    return NmeaDecode::kMalformed;
+  }
+  return NmeaDecode::kOk;
+}
+
+NmeaDecode decodeAttitude(const NmeaSentence& s, NmeaAttitude& out) noexcept {
+  switch (nmeaKind(s)) {
+    case NmeaKind::kPashr:
+      return decodePashr(s, out);
+    case NmeaKind::kPrdid:
+      return decodePrdid(s, out);
+    case NmeaKind::kPsxn23:
+      return decodePsxn23(s, out);
+    default:
+      return NmeaDecode::kMalformed;
+  }
 }
 
 std::size_t encodeHdt(char* b, std::size_t n, std::string_view talker,

@@ -12,6 +12,8 @@
 //   $--XDR,P,value,B|P,id                  pressure transducer [bar|Pa]
 //   $PASHR,utc,heading,T,roll,pitch,heave,roll_sd,pitch_sd,heading_sd,aid,imu
 //   $PRDID,pitch,roll,heading               RDI attitude [deg]
+//   $PSXN,23,roll,pitch,heading,heave       Kongsberg Seapath attitude [deg, m]
+//   $PSXN,24,roll_rate,pitch_rate,yaw_rate,vertical_velocity  [deg/s, m/s down]
 // Angles are degrees on the wire; roll positive starboard down, pitch
 // positive bow up, heading clockwise from north (the body frame's x
 // forward, y starboard, z down).
@@ -25,7 +27,7 @@ namespace uvms::drivers {
 
 /// The sentence kinds we decode (by the address's last three letters, or
 /// the proprietary address).
-enum class NmeaKind { kUnknown, kHdt, kGga, kRmc, kDpt, kXdr, kPashr, kPrdid };
+enum class NmeaKind { kUnknown, kHdt, kGga, kRmc, kDpt, kXdr, kPashr, kPrdid, kPsxn23, kPsxn24 };
 NmeaKind nmeaKind(const NmeaSentence& sentence) noexcept;
 
 /// Outcome of decoding one sentence.
@@ -68,6 +70,14 @@ struct NmeaAttitude {
   double heading_sd = 0.0;
 };
 
+/// Body rates and vertical velocity of an INS ($PSXN,24).
+struct NmeaRates {
+  double roll_rate_deg_s = 0.0;
+  double pitch_rate_deg_s = 0.0;
+  double yaw_rate_deg_s = 0.0;
+  double vertical_velocity = 0.0;  ///< [m/s] positive down
+};
+
 /// Decoders: kMalformed when a field is missing or not a number where one
 /// is required; kNoFix for GGA quality 0 and RMC status V.
 [[nodiscard]] NmeaDecode decodeHdt(const NmeaSentence& s, NmeaHeading& out) noexcept;
@@ -77,6 +87,11 @@ struct NmeaAttitude {
 [[nodiscard]] NmeaDecode decodeXdrPressure(const NmeaSentence& s, NmeaPressure& out) noexcept;
 [[nodiscard]] NmeaDecode decodePashr(const NmeaSentence& s, NmeaAttitude& out) noexcept;
 [[nodiscard]] NmeaDecode decodePrdid(const NmeaSentence& s, NmeaAttitude& out) noexcept;
+[[nodiscard]] NmeaDecode decodePsxn23(const NmeaSentence& s, NmeaAttitude& out) noexcept;
+[[nodiscard]] NmeaDecode decodePsxn24(const NmeaSentence& s, NmeaRates& out) noexcept;
+/// Any of the attitude sentences ($PASHR, $PRDID, $PSXN,23); kMalformed
+/// for other kinds.
+[[nodiscard]] NmeaDecode decodeAttitude(const NmeaSentence& s, NmeaAttitude& out) noexcept;
 
 /// Encoders: write a whole sentence with checksum and "\r\n" into `buffer`
 /// and return its length (0 if it does not fit). `talker` is two letters.

@@ -54,9 +54,10 @@ void NmeaNavDriver::handle(const NmeaSentence& s, double stamp, AidingQueue& out
   NmeaDecode result = NmeaDecode::kOk;
   switch (nmeaKind(s)) {
     case NmeaKind::kPashr:
-    case NmeaKind::kPrdid: {
+    case NmeaKind::kPrdid:
+    case NmeaKind::kPsxn23: {
       NmeaAttitude a;
-      result = nmeaKind(s) == NmeaKind::kPashr ? decodePashr(s, a) : decodePrdid(s, a);
+      result = decodeAttitude(s, a);
       if (result == NmeaDecode::kOk) {
         queue(navigation::AttitudeSample{stamp,
                                          attitudeFromNmea(a.roll_deg, a.pitch_deg, a.heading_deg)},
@@ -106,6 +107,7 @@ void NmeaNavDriver::handle(const NmeaSentence& s, double stamp, AidingQueue& out
       break;
     }
     case NmeaKind::kRmc:
+    case NmeaKind::kPsxn24:
     case NmeaKind::kUnknown:
       ++stats_.ignored;
       return;

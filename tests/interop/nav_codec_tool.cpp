@@ -93,18 +93,28 @@ void printSentence(const NmeaSentence& s) {
       std::printf("{\"kind\": \"xdr\", \"pascal\": %.17g}\n", p.pascal);
       return;
     }
-    case NmeaKind::kPashr: {
+    case NmeaKind::kPashr:
+    case NmeaKind::kPrdid:
+    case NmeaKind::kPsxn23: {
       NmeaAttitude a;
-      if (const auto r = decodePashr(s, a); r != NmeaDecode::kOk)
+      if (const auto r = decodeAttitude(s, a); r != NmeaDecode::kOk)
         return fail(r);
-      printAttitude("pashr", a);
+      const NmeaKind kind = nmeaKind(s);
+      printAttitude(kind == NmeaKind::kPashr   ? "pashr"
+                    : kind == NmeaKind::kPrdid ? "prdid"
+                                               : "psxn23",
+                    a);
       return;
     }
-    case NmeaKind::kPrdid: {
-      NmeaAttitude a;
-      if (const auto r = decodePrdid(s, a); r != NmeaDecode::kOk)
+    case NmeaKind::kPsxn24: {
+      NmeaRates m;
+      if (const auto r = decodePsxn24(s, m); r != NmeaDecode::kOk)
         return fail(r);
-      printAttitude("prdid", a);
+      std::printf(
+          "{\"kind\": \"psxn24\", \"roll_rate\": %.17g, \"pitch_rate\": %.17g, \"yaw_rate\": "
+          "%.17g, "
+          "\"vertical_velocity\": %.17g}\n",
+          m.roll_rate_deg_s, m.pitch_rate_deg_s, m.yaw_rate_deg_s, m.vertical_velocity);
       return;
     }
     case NmeaKind::kUnknown:

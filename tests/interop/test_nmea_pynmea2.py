@@ -9,7 +9,7 @@ import subprocess
 
 import pynmea2
 import pytest
-from pynmea2.types.proprietary import ash, rdi
+from pynmea2.types.proprietary import ash, rdi, sxn
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +41,7 @@ def pynmea2_sentences(rng, n):
         lat = rng.uniform(-89.0, 89.0)
         lon = rng.uniform(-179.0, 179.0)
         t = f"{rng.randrange(24):02d}{rng.randrange(60):02d}{rng.uniform(0, 59.99):06.3f}"
-        kind = i % 7
+        kind = i % 9
         if kind == 0:
             m = pynmea2.HDT("HE", "HDT", (f"{rng.uniform(0, 359.99):.2f}", "T"))
         elif kind == 1:
@@ -62,9 +62,15 @@ def pynmea2_sentences(rng, n):
                                     f"{rng.uniform(-30, 30):+.3f}", f"{rng.uniform(-30, 30):+.3f}",
                                     f"{rng.uniform(-1, 1):+.3f}", f"{rng.uniform(0, 1):.3f}",
                                     f"{rng.uniform(0, 1):.3f}", f"{rng.uniform(0, 2):.3f}", "1", "1"])
-        else:
+        elif kind == 6:
             m = rdi.RDID("RDI", ["D", f"{rng.uniform(-30, 30):+.2f}", f"{rng.uniform(-30, 30):+.2f}",
                                  f"{rng.uniform(0, 359.99):.2f}"])
+        elif kind == 7:
+            m = sxn.SXN23("SXN", ["", "23", f"{rng.uniform(-30, 30):.2f}", f"{rng.uniform(-30, 30):.2f}",
+                                  f"{rng.uniform(0, 359.99):.2f}", f"{rng.uniform(-1, 1):.2f}"])
+        else:
+            m = sxn.SXN24("SXN", ["", "24", f"{rng.uniform(-9, 9):.2f}", f"{rng.uniform(-9, 9):.2f}",
+                                  f"{rng.uniform(-9, 9):.2f}", f"{rng.uniform(-1, 1):.2f}"])
         out.append(str(m))
     return out
 
@@ -91,6 +97,12 @@ def expected(parsed):
         return {"kind": "pashr", "heading": parsed.true_heading, "roll": parsed.roll,
                 "pitch": parsed.pitch, "heave": parsed.heave, "roll_sd": parsed.roll_accuracy,
                 "pitch_sd": parsed.pitch_accuracy, "heading_sd": parsed.heading_accuracy}
+    if isinstance(parsed, sxn.SXN23):
+        return {"kind": "psxn23", "roll": parsed.roll, "pitch": parsed.pitch, "heading": parsed.head,
+                "heave": parsed.heave}
+    if isinstance(parsed, sxn.SXN24):
+        return {"kind": "psxn24", "roll_rate": parsed.roll_rate, "pitch_rate": parsed.pitch_rate,
+                "yaw_rate": parsed.yaw_rate, "vertical_velocity": parsed.vertical_vel}
     assert isinstance(parsed, rdi.RDID)
     return {"kind": "prdid", "pitch": parsed.pitch, "roll": parsed.roll, "heading": parsed.heading}
 
@@ -105,7 +117,7 @@ def assert_matches(ours, theirs):
 
 def test_sentences_pynmea2_writes_decode_identically(tool, tmp_path):
     rng = random.Random(17)
-    sentences = pynmea2_sentences(rng, 140)
+    sentences = pynmea2_sentences(rng, 180)
     # Garbage between sentences and LF-only line ends as well as CR LF.
     stream = "".join(s + ("\r\n" if i % 3 else "\n") + ("junk" if i % 5 == 0 else "")
                      for i, s in enumerate(sentences))

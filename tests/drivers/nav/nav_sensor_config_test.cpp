@@ -38,6 +38,16 @@ TEST(NavSensorsConfig, RejectsBadEntries) {
   expectError("ahrs: {" + udp + ", format: nmea}", "latency");
   expectError("gps: {" + udp + ", format: nmea, latency: 0.1, fix_stddev: 1}", "origin");
   expectError("usbl: {}", "usbl");
+  expectError(
+      "ins: {" + udp + ", format: nmea, latency: 0.1, origin: {latitude: 41, longitude: 2}}",
+      "timeout");
+  const NavSensorsConfig ins = NavSensorsConfig::fromConfig(ConfigNode::parse(
+      "ins: {" + udp +
+          ", format: nmea, latency: 0.1, origin: {latitude: 41, longitude: 2}, timeout: 0.5}",
+      "s.yaml"));
+  ASSERT_TRUE(ins.ins);
+  EXPECT_DOUBLE_EQ(ins.ins->timeout, 0.5);
+  EXPECT_DOUBLE_EQ(ins.ins->origin_latitude, 41.0);
 }
 
 }  // namespace

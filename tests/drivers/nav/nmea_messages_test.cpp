@@ -32,6 +32,20 @@ TEST(NmeaMessages, DecodesTheReferenceGga) {
   EXPECT_DOUBLE_EQ(g.altitude, 545.4);
 }
 
+TEST(NmeaMessages, DecodesTheSeapathSamples) {
+  // The samples of pynmea2's types/proprietary/sxn.py, checksums included.
+  NmeaFramer framer;
+  NmeaAttitude a;
+  const NmeaSentence att = parse("$PSXN,23,0.30,-0.97,298.57,0.13*1B\r\n", framer);
+  ASSERT_EQ(nmeaKind(att), NmeaKind::kPsxn23);
+  ASSERT_EQ(decodeAttitude(att, a), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(a.roll_deg, 0.30);
+  EXPECT_DOUBLE_EQ(a.pitch_deg, -0.97);
+  EXPECT_DOUBLE_EQ(a.heading_deg, 298.57);
+  EXPECT_DOUBLE_EQ(a.heave, 0.13);
+  EXPECT_EQ(nmeaKind(parse("$PSXN,20,0,0,0,0*3B\r\n", framer)), NmeaKind::kUnknown);
+}
+
 TEST(NmeaMessages, EncodedSentencesDecodeToTheSameValues) {
   NmeaFramer framer;
   std::array<char, 160> buffer{};
