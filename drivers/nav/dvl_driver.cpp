@@ -2,30 +2,23 @@
 
 #include <cmath>
 
+#include "drivers/nav/stream_loops.hpp"
+
 namespace uvms::drivers {
 
 void DvlDriver::poll(AidingQueue& out) noexcept {
-  std::array<std::uint8_t, 512> chunk;
-  for (;;) {
-    const std::size_t n = transport_.read(chunk.data(), chunk.size());
-    if (n == 0)
-      return;
-    consume(chunk.data(), n, clock_.now(), out);
-  }
+  drainTransport(transport_, clock_,
+                 [&](const std::uint8_t* data, std::size_t size, double now) noexcept {
+                   consume(data, size, now, out);
+                 });
 }
 
 void DvlDriver::consume(const std::uint8_t* data, std::size_t size, double now,
                         AidingQueue& out) noexcept {
   const double stamp = now - config_.link.latency;
   if (config_.link.format == NavFormat::kPd6) {
-    std::size_t offset = 0;
-    while (offset < size) {
-      Pd6Record record;
-      bool complete = false;
-      offset += pd6_.push(data + offset, size - offset, record, complete);
-      if (complete)
-        handle(record, stamp, out);
-    }
+    forEachRecord<Pd6Record>(pd6_, data, size,
+                             [&](const Pd6Record& r) noexcept { handle(r, stamp, out); });
     return;
   }
   std::size_t offset = 0;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "drivers/nav/nmea_nav_driver.hpp"
+#include "drivers/nav/stream_loops.hpp"
 
 namespace uvms::drivers {
 
@@ -22,25 +23,16 @@ InsNmeaDriver::InsNmeaDriver(ByteTransport& transport, const Clock& clock,
 }
 
 void InsNmeaDriver::poll() noexcept {
-  std::array<std::uint8_t, 512> chunk;
-  for (;;) {
-    const std::size_t n = transport_.read(chunk.data(), chunk.size());
-    if (n == 0)
-      return;
-    consume(chunk.data(), n, clock_.now());
-  }
+  drainTransport(transport_, clock_,
+                 [&](const std::uint8_t* data, std::size_t size, double now) noexcept {
+                   consume(data, size, now);
+                 });
 }
 
 void InsNmeaDriver::consume(const std::uint8_t* data, std::size_t size, double now) noexcept {
   const double stamp = now - config_.link.latency;
-  std::size_t offset = 0;
-  while (offset < size) {
-    NmeaSentence sentence;
-    bool complete = false;
-    offset += framer_.push(data + offset, size - offset, sentence, complete);
-    if (complete)
-      handle(sentence, stamp);
-  }
+  forEachRecord<NmeaSentence>(framer_, data, size,
+                              [&](const NmeaSentence& s) noexcept { handle(s, stamp); });
 }
 
 void InsNmeaDriver::handle(const NmeaSentence& s, double stamp) noexcept {

@@ -69,6 +69,21 @@ bool coordinate(std::string_view value, std::string_view hemisphere, char positi
   return true;
 }
 
+// Latitude and longitude from the four fields starting at `at`.
+bool position(const NmeaSentence& s, std::size_t at, double& latitude, double& longitude) noexcept {
+  const auto& f = s.fields;
+  return coordinate(f[at], f[at + 1], 'N', 'S', 90.0, latitude) &&
+         coordinate(f[at + 2], f[at + 3], 'E', 'W', 180.0, longitude);
+}
+
+// Roll, pitch and heading within their ranges (decoders of every attitude
+// sentence share it).
+NmeaDecode checkedAttitude(const NmeaAttitude& a) noexcept {
+  const bool ok = std::abs(a.roll_deg) <= 180.0 && std::abs(a.pitch_deg) <= 90.0 &&
+                  a.heading_deg >= 0.0 && a.heading_deg <= 360.0;
+  return ok ? NmeaDecode::kOk : NmeaDecode::kMalformed;
+}
+
 bool field(const NmeaSentence& s, std::size_t i, std::string_view& out) noexcept {
   if (i >= s.field_count)
     return false;
@@ -166,8 +181,7 @@ NmeaDecode decodeGga(const NmeaSentence& s, NmeaGga& out) noexcept {
   }
   if (out.quality == 0)
     return NmeaDecode::kNoFix;
-  if (!utc(f[0], out.utc_seconds) || !coordinate(f[1], f[2], 'N', 'S', 90.0, out.latitude_deg) ||
-      !coordinate(f[3], f[4], 'E', 'W', 180.0, out.longitude_deg) ||
+  if (!utc(f[0], out.utc_seconds) || !position(s, 1, out.latitude_deg, out.longitude_deg) ||
       !integer(f[6], out.satellites) || !optionalNumber(f[7], 0.0, out.hdop) ||
       !optionalNumber(f[8], 0.0, out.altitude)) {
     return NmeaDecode::kMalformed;
@@ -182,8 +196,7 @@ NmeaDecode decodeRmc(const NmeaSentence& s, NmeaRmc& out) noexcept {
   if (f[1] == "V")
     return NmeaDecode::kNoFix;
   if (f[1] != "A" || !utc(f[0], out.utc_seconds) ||
-      !coordinate(f[2], f[3], 'N', 'S', 90.0, out.latitude_deg) ||
-      !coordinate(f[4], f[5], 'E', 'W', 180.0, out.longitude_deg) ||
+      !position(s, 2, out.latitude_deg, out.longitude_deg) ||
       !optionalNumber(f[6], 0.0, out.speed_knots) || !optionalNumber(f[7], 0.0, out.course_deg)) {
     return NmeaDecode::kMalformed;
   }
@@ -237,33 +250,26 @@ NmeaDecode decodePashr(const NmeaSentence& s, NmeaAttitude& out) noexcept {
        !optionalNumber(f[8], 0.0, out.heading_sd))) {
     return NmeaDecode::kMalformed;
   }
-  if (std::abs(out.roll_deg) > 180.0 || std::abs(out.pitch_deg) > 90.0 || out.heading_deg < 0.0 ||
-      out.heading_deg > 360.0) {
-    return NmeaDecode::kMalformed;
-  }
-  return NmeaDecode::kOk;
+  return checkedAttitude(out);
 }
 
 NmeaDecode decodePrdid(const NmeaSentence& s, NmeaAttitude& out) noexcept {
   if (s.field_count < 3 || !number(s.fields[0], out.pitch_deg) ||
-      !number(s.fields[1], out.roll_deg) || !number(s.fields[2], out.heading_deg) ||
-      std::abs(out.roll_deg) > 180.0 || std::abs(out.pitch_deg) > 90.0 || out.heading_deg < 0.0 ||
-      out.heading_deg > 360.0) {
+      !number(s.fields[1], out.roll_deg) || !number(s.fields[2], out.heading_deg)) {
     return NmeaDecode::kMalformed;
   }
   out.heave = out.roll_sd = out.pitch_sd = out.heading_sd = 0.0;
-  return NmeaDecode::kOk;
+  return checkedAttitude(out);
 }
 
 NmeaDecode decodePsxn23(const NmeaSentence& s, NmeaAttitude& out) noexcept {
   if (s.field_count < 5 || s.fields[0] != "23" || !number(s.fields[1], out.roll_deg) ||
       !number(s.fields[2], out.pitch_deg) || !number(s.fields[3], out.heading_deg) ||
-      !optionalNumber(s.fields[4], 0.0, out.heave) || std::abs(out.roll_deg) > 180.0 ||
-      std::abs(out.pitch_deg) > 90.0 || out.heading_deg < 0.0 || out.heading_deg > 360.0) {
+      !optionalNumber(s.fields[4], 0.0, out.heave)) {
     return NmeaDecode::kMalformed;
   }
   out.roll_sd = out.pitch_sd = out.heading_sd = 0.0;
-  return NmeaDecode::kOk;
+  return checkedAttitude(out);
 }
 
 NmeaDecode decodePsxn24(const NmeaSentence& s, NmeaRates& out) noexcept {

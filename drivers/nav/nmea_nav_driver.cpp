@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "drivers/nav/stream_loops.hpp"
+
 namespace uvms::drivers {
 
 namespace {
@@ -23,26 +25,17 @@ NmeaNavDriver::NmeaNavDriver(ByteTransport& transport, const Clock& clock,
       plane_(config.origin_latitude, config.origin_longitude) {}
 
 void NmeaNavDriver::poll(AidingQueue& out) noexcept {
-  std::array<std::uint8_t, 512> chunk;
-  for (;;) {
-    const std::size_t n = transport_.read(chunk.data(), chunk.size());
-    if (n == 0)
-      return;
-    consume(chunk.data(), n, clock_.now(), out);
-  }
+  drainTransport(transport_, clock_,
+                 [&](const std::uint8_t* data, std::size_t size, double now) noexcept {
+                   consume(data, size, now, out);
+                 });
 }
 
 void NmeaNavDriver::consume(const std::uint8_t* data, std::size_t size, double now,
                             AidingQueue& out) noexcept {
   const double stamp = now - config_.link.latency;
-  std::size_t offset = 0;
-  while (offset < size) {
-    NmeaSentence sentence;
-    bool complete = false;
-    offset += framer_.push(data + offset, size - offset, sentence, complete);
-    if (complete)
-      handle(sentence, stamp, out);
-  }
+  forEachRecord<NmeaSentence>(framer_, data, size,
+                              [&](const NmeaSentence& s) noexcept { handle(s, stamp, out); });
 }
 
 void NmeaNavDriver::queue(const navigation::AidingSample& sample, AidingQueue& out) noexcept {

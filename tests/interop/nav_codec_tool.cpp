@@ -20,6 +20,7 @@
 #include "drivers/nav/nmea_framer.hpp"
 #include "drivers/nav/nmea_messages.hpp"
 #include "drivers/nav/pd0.hpp"
+#include "drivers/nav/stream_loops.hpp"
 
 namespace {
 
@@ -128,14 +129,7 @@ int nmeaDecode(const std::string& path) {
   NmeaFramer framer;
   for (std::size_t at = 0; at < bytes.size(); at += kChunk) {
     const std::size_t n = std::min(kChunk, bytes.size() - at);
-    std::size_t used = 0;
-    while (used < n) {
-      NmeaSentence s;
-      bool complete = false;
-      used += framer.push(bytes.data() + at + used, n - used, s, complete);
-      if (complete)
-        printSentence(s);
-    }
+    forEachRecord<NmeaSentence>(framer, bytes.data() + at, n, printSentence);
   }
   const auto& r = framer.rejects();
   std::printf(

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "drivers/nav/stream_loops.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 namespace uvms::drivers {
@@ -19,14 +20,8 @@ std::vector<std::string> frame(NmeaFramer& framer, const std::string& bytes, std
   for (std::size_t at = 0; at < bytes.size();) {
     const std::size_t n = std::min(chunk, bytes.size() - at);
     const auto* p = reinterpret_cast<const std::uint8_t*>(bytes.data() + at);
-    std::size_t used = 0;
-    while (used < n) {
-      NmeaSentence s;
-      bool complete = false;
-      used += framer.push(p + used, n - used, s, complete);
-      if (complete)
-        addresses.emplace_back(s.address);
-    }
+    forEachRecord<NmeaSentence>(framer, p, n,
+                                [&](const NmeaSentence& s) { addresses.emplace_back(s.address); });
     at += n;
   }
   return addresses;
@@ -80,14 +75,12 @@ TEST(NmeaFramer, FramesWithoutAllocating) {
   NmeaFramer framer;
   const auto* p = reinterpret_cast<const std::uint8_t*>(kGga.data());
   const ::uvms::testing::AllocationCounter counter;
+  std::size_t fields = 0;
   for (int i = 0; i < 100; ++i) {
-    std::size_t used = 0;
-    while (used < kGga.size()) {
-      NmeaSentence s;
-      bool complete = false;
-      used += framer.push(p + used, kGga.size() - used, s, complete);
-    }
+    forEachRecord<NmeaSentence>(framer, p, kGga.size(),
+                                [&](const NmeaSentence& s) { fields += s.field_count; });
   }
+  EXPECT_EQ(fields, 1400u);
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(framer.sentences(), 100u);
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "drivers/nav/stream_loops.hpp"
+
 namespace uvms::drivers {
 namespace {
 
@@ -13,14 +15,7 @@ std::vector<Pd6Record> parseAll(Pd6Parser& parser, const std::string& text, std:
   for (std::size_t at = 0; at < text.size();) {
     const std::size_t n = std::min(chunk, text.size() - at);
     const auto* p = reinterpret_cast<const std::uint8_t*>(text.data() + at);
-    std::size_t used = 0;
-    while (used < n) {
-      Pd6Record r;
-      bool complete = false;
-      used += parser.push(p + used, n - used, r, complete);
-      if (complete)
-        records.push_back(r);
-    }
+    forEachRecord<Pd6Record>(parser, p, n, [&](const Pd6Record& r) { records.push_back(r); });
     at += n;
   }
   return records;
