@@ -4,6 +4,22 @@
 #include <stdexcept>
 
 namespace uvms::mission {
+namespace {
+
+/// Control ticks in `max_time` [s] (the tick-time storage), after checking
+/// the loop's parameters.
+std::size_t ticksIn(double max_time, double tree_rate, double period) {
+  const double ratio = 1.0 / (tree_rate * period);
+  if (!(max_time > 0.0) || !std::isfinite(max_time) || !(tree_rate > 0.0) ||
+      !std::isfinite(ratio) || ratio < 1.0 || std::abs(ratio - std::round(ratio)) > 1e-9) {
+    throw std::invalid_argument(
+        "MissionLoop: max_time must be positive and finite and the tree rate a positive divisor "
+        "of the control rate");
+  }
+  return static_cast<std::size_t>(std::ceil(max_time / period)) + 1;
+}
+
+}  // namespace
 
 MissionLoop::MissionLoop(VehicleRuntime& runtime, bt::Tree& tree, LoopDriver& driver,
                          const Clock& cpu_clock, double tree_rate, double max_time)
@@ -13,15 +29,8 @@ MissionLoop::MissionLoop(VehicleRuntime& runtime, bt::Tree& tree, LoopDriver& dr
       cpu_clock_(cpu_clock),
       ticks_per_tree_(0),
       max_time_(max_time),
-      tick_times_(static_cast<std::size_t>(std::ceil(max_time / runtime.controlPeriod())) + 1) {
-  const double ratio = 1.0 / (tree_rate * runtime.controlPeriod());
-  if (!(max_time > 0.0) || !(tree_rate > 0.0) || !std::isfinite(ratio) || ratio < 1.0 ||
-      std::abs(ratio - std::round(ratio)) > 1e-9) {
-    throw std::invalid_argument(
-        "MissionLoop: max_time must be positive and the tree rate a positive divisor of the "
-        "control rate");
-  }
-  ticks_per_tree_ = std::lround(ratio);
+      tick_times_(ticksIn(max_time, tree_rate, runtime.controlPeriod())) {
+  ticks_per_tree_ = std::lround(1.0 / (tree_rate * runtime.controlPeriod()));
 }
 
 void MissionLoop::addObserver(LoopObserver& observer) {

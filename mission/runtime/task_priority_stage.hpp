@@ -9,6 +9,7 @@
 #include "libuvms/model/model.hpp"
 #include "libuvms/tp/task_hierarchy.hpp"
 #include "libuvms/tp/task_priority_solver.hpp"
+#include "libuvms/vehicle/vehicle_dofs.hpp"
 #include "mission/runtime/contact_stage.hpp"
 #include "mission/runtime/runtime_config.hpp"
 

@@ -54,6 +54,13 @@ CommandOutcome VehicleRuntime::setTaskEnabled(TaskId task, bool enabled) {
 
 CommandOutcome VehicleRuntime::setTaskTarget(TaskId task, const Eigen::Isometry3d& target) {
   TaskPriorityStage& tp = pipeline_.taskPriority();
+  if (tp.hierarchy().task(solverTask(task)).type() == TaskType::kHeading) {
+    // A heading task takes the yaw of the target's orientation (NED, about z).
+    const Eigen::Matrix3d& rotation = target.linear();
+    return fromTaskResult(
+        tp.solver().setSetpoint(solverTask(task), std::atan2(rotation(1, 0), rotation(0, 0))),
+        tp.hierarchy(), solverTask(task));
+  }
   return fromTaskResult(tp.solver().setSetpoint(solverTask(task), target), tp.hierarchy(),
                         solverTask(task));
 }
