@@ -151,9 +151,9 @@ TEST_F(ControllerManagerTest, UpdateAndAcceptedSwitchesDoNotAllocate) {
   testing::AllocationCounter counter;
   for (int i = 0; i < 200; ++i) {
     if (i % 50 == 25) {
-      manager.switchControllers(to_velocity, to_trajectory, 0.01 * i);
+      EXPECT_TRUE(manager.switchControllers(to_velocity, to_trajectory, 0.01 * i));
     } else if (i % 50 == 0 && i > 0) {
-      manager.switchControllers(to_trajectory, to_velocity, 0.01 * i);
+      EXPECT_TRUE(manager.switchControllers(to_trajectory, to_velocity, 0.01 * i));
     }
     manager.update(0.01 * i, 0.01);
     joints.step(0.01);

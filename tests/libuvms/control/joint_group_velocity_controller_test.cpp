@@ -85,7 +85,7 @@ TEST_F(JointGroupVelocityControllerTest, DoesNotAllocate) {
   testing::AllocationCounter counter;
   for (int i = 0; i < 500; ++i) {
     zeta[12] = 0.001 * i;
-    bravo.setCommandFromZeta(zeta);
+    EXPECT_TRUE(bravo.setCommandFromZeta(zeta));
     manager.update(0.01 * i, 0.01);
   }
   EXPECT_EQ(counter.count(), 0U);

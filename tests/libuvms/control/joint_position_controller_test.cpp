@@ -85,7 +85,7 @@ TEST_F(JointPositionControllerTest, UpdateDoesNotAllocate) {
   ASSERT_TRUE(manager.switchControllers({"eca_piston_position"}, {}, now));
   testing::AllocationCounter counter;
   for (int i = 0; i < 300; ++i) {
-    piston.setSetpoint(0.0002 * i);
+    EXPECT_TRUE(piston.setSetpoint(0.0002 * i));
     manager.update(now, kDt);
     joints.step(kDt);
   }

@@ -251,10 +251,10 @@ TEST_F(JointTrajectoryControllerTest, FollowAndUpdateDoNotAllocate) {
   const JointTrajectory& unfold = trajectories.at("bravo_unfold");
   const JointTrajectory& fold = trajectories.at("bravo_fold");
   testing::AllocationCounter counter;
-  jtc.follow(unfold, now);
+  EXPECT_EQ(jtc.follow(unfold, now), FollowResult::kAccepted);
   for (int i = 0; i < 600; ++i) {
     if (i == 300) {
-      jtc.follow(fold, now);
+      EXPECT_EQ(jtc.follow(fold, now), FollowResult::kAccepted);
     }
     tick();
   }

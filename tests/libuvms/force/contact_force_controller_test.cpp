@@ -40,7 +40,8 @@ class ContactForceControllerTest : public ::testing::Test {
   void tare(ContactForceController& controller) {
     controller.requestTare();
     for (int i = 0; i < config_.ft_processing.tare_samples; ++i) {
-      controller.update(data_, reading({0, 0, 0}), tip(), kDt);
+      EXPECT_EQ(controller.update(data_, reading({0, 0, 0}), tip(), kDt).contact.status,
+                FtStatus::kOk);
     }
   }
   Wrench reading(const Eigen::Vector3d& on_tip) const {
@@ -116,8 +117,11 @@ TEST_F(ContactForceControllerTest, TickAllocatesNothing) {
   const Eigen::Vector3d F = 15.0 * tip().linear().col(2);
   testing::AllocationCounter counter;
   for (int i = 0; i < 300; ++i) {
-    controller.update(data_, reading(i > 100 ? Eigen::Vector3d(-F) : Eigen::Vector3d::Zero()),
-                      tip(), kDt);
+    EXPECT_NE(controller
+                  .update(data_, reading(i > 100 ? Eigen::Vector3d(-F) : Eigen::Vector3d::Zero()),
+                          tip(), kDt)
+                  .contact.status,
+              FtStatus::kNonFinite);
   }
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(controller.output().admittance.in_contact);

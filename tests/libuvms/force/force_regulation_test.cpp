@@ -103,7 +103,7 @@ Trace simulate(const ForceConfig& config, const Surface& surface, double desired
 
   ft.requestTare();  // out of contact, before moving
   for (int i = 0; i < config.ft_processing.tare_samples; ++i) {
-    ft.update(read(0.0), tip * tip_T_sensor, tip, kDt);
+    EXPECT_EQ(ft.update(read(0.0), tip * tip_T_sensor, tip, kDt).status, FtStatus::kOk);
   }
   EXPECT_TRUE(ft.tared());
 

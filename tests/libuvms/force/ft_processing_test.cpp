@@ -48,7 +48,9 @@ class FtProcessingTest : public ::testing::Test {
   void tare(FtProcessor& ft, std::mt19937& rng) {
     ft.requestTare();
     for (int i = 0; i < params_.tare_samples; ++i) {
-      ft.update(reading(Eigen::Vector3d::Zero()) + noise(rng), sensor(), tip(), kDt);
+      EXPECT_EQ(
+          ft.update(reading(Eigen::Vector3d::Zero()) + noise(rng), sensor(), tip(), kDt).status,
+          FtStatus::kOk);
     }
     ASSERT_TRUE(ft.tared());
     ASSERT_FALSE(ft.taring());
@@ -199,15 +201,17 @@ TEST_F(FtProcessingTest, TareCountsOnlyValidSamplesAndKeepsTheOldBiasMeanwhile) 
   Wrench saturated = reading(Eigen::Vector3d::Zero());
   saturated[1] = 1990.0;
   for (int i = 0; i < 10; ++i) {
-    ft.update(nan, sensor(), tip(), kDt);
-    ft.update(saturated, sensor(), tip(), kDt);
+    EXPECT_EQ(ft.update(nan, sensor(), tip(), kDt).status, FtStatus::kNonFinite);
+    EXPECT_EQ(ft.update(saturated, sensor(), tip(), kDt).status, FtStatus::kSaturated);
   }
   for (int i = 0; i < params_.tare_samples - 1; ++i) {
-    ft.update(reading(Eigen::Vector3d::Zero()), sensor(), tip(), kDt);
+    EXPECT_EQ(ft.update(reading(Eigen::Vector3d::Zero()), sensor(), tip(), kDt).status,
+              FtStatus::kOk);
     EXPECT_TRUE(ft.taring());
     EXPECT_EQ(ft.bias(), Wrench::Zero());
   }
-  ft.update(reading(Eigen::Vector3d::Zero()), sensor(), tip(), kDt);
+  EXPECT_EQ(ft.update(reading(Eigen::Vector3d::Zero()), sensor(), tip(), kDt).status,
+            FtStatus::kOk);
   EXPECT_TRUE(ft.tared());
   // Noise-free samples: exact up to the 1e-6 m rounding of the tool's
   // centre of mass in force.yaml.
@@ -219,12 +223,14 @@ TEST_F(FtProcessingTest, CompletingATareCausesNoTransient) {
   FtProcessor ft(params_);
   place(testing::randomConfiguration(model_, rng));
   for (int i = 0; i < 100; ++i) {  // untared: the offset shows through the filter
-    ft.update(reading(Eigen::Vector3d::Zero()), sensor(), tip(), kDt);
+    EXPECT_EQ(ft.update(reading(Eigen::Vector3d::Zero()), sensor(), tip(), kDt).status,
+              FtStatus::kOk);
   }
   EXPECT_TRUE(ft.output().sensor.isApprox(bias_, 1e-6));
   ft.requestTare();
   for (int i = 0; i < params_.tare_samples; ++i) {
-    ft.update(reading(Eigen::Vector3d::Zero()), sensor(), tip(), kDt);
+    EXPECT_EQ(ft.update(reading(Eigen::Vector3d::Zero()), sensor(), tip(), kDt).status,
+              FtStatus::kOk);
   }
   // Right at the completing sample the output is already re-based: a filter
   // merely fed the new difference would still show 1 - a of the offset.
@@ -241,7 +247,8 @@ TEST_F(FtProcessingTest, UpdateAllocatesNothing) {
   ft.requestTare();
   testing::AllocationCounter counter;
   for (int i = 0; i < 200; ++i) {
-    ft.update(i % 7 == 0 ? nan : raw, sensor(), tip(), kDt);
+    EXPECT_EQ(ft.update(i % 7 == 0 ? nan : raw, sensor(), tip(), kDt).status,
+              i % 7 == 0 ? FtStatus::kNonFinite : FtStatus::kOk);
   }
   EXPECT_EQ(counter.count(), 0u);
 }

@@ -75,7 +75,7 @@ TEST(MarkerMap, RejectsOutlyingObservations) {
     if (i % 7 == 3) {
       seen += Eigen::Vector3d(0.0, 0.5, -0.3);  // three bad poses
     }
-    map.add(body, {observe(8, body, tagAt(seen))});
+    EXPECT_TRUE(map.add(body, {observe(8, body, tagAt(seen))}).pose_valid);
   }
   const MarkerEstimate estimate = map.estimates().at(0);
   EXPECT_EQ(estimate.outliers, 3);
@@ -96,8 +96,8 @@ TEST(MarkerMap, WeightsObservationsByInverseSquaredRange) {
       observe(1, near_body, tagAt(near_seen)).camera_T_marker.translation().norm();
   const double far_range =
       observe(1, far_body, tagAt(far_seen)).camera_T_marker.translation().norm();
-  map.add(near_body, {observe(1, near_body, tagAt(near_seen))});
-  map.add(far_body, {observe(1, far_body, tagAt(far_seen))});
+  EXPECT_TRUE(map.add(near_body, {observe(1, near_body, tagAt(near_seen))}).pose_valid);
+  EXPECT_TRUE(map.add(far_body, {observe(1, far_body, tagAt(far_seen))}).pose_valid);
   const double wn = 1.0 / (near_range * near_range);
   const double wf = 1.0 / (far_range * far_range);
   const Eigen::Vector3d expected = (wn * near_seen + wf * far_seen) / (wn + wf);
@@ -143,8 +143,8 @@ TEST(MarkerMap, RejectsFramesWithoutValidNavigation) {
 TEST(MarkerMap, LooksUpTheNavigationAtTheImageStamp) {
   MarkerMap map(MarkerMapConfig{}, bodyTCamera());
   PoseHistory history(16, 0.5);
-  history.push(10.0, vehicle(0.0, 0.0, 2.0, 0.0));
-  history.push(10.1, vehicle(0.1, 0.0, 2.0, 0.0));
+  EXPECT_TRUE(history.push(10.0, vehicle(0.0, 0.0, 2.0, 0.0)));
+  EXPECT_TRUE(history.push(10.1, vehicle(0.1, 0.0, 2.0, 0.0)));
   // The image was taken at 10.04 s, when the vehicle was at x = 0.04.
   const Eigen::Isometry3d at_exposure = vehicle(0.04, 0.0, 2.0, 0.0);
   const Eigen::Vector3d tag(3.0, 0.2, 2.1);
@@ -160,12 +160,14 @@ TEST(MarkerMap, TrustNeedsEnoughCloseObservations) {
   MarkerMap map(config, bodyTCamera());
   const Eigen::Isometry3d body = vehicle(0.0, 0.0, 2.0, 0.0);
   for (int i = 0; i < 3; ++i) {
-    map.add(body, {observe(1, body, tagAt({3.0, 0.0, 2.0})),
-                   observe(2, body, tagAt({3.0, 1.0 + 0.06 * (i % 2), 2.0}))});
+    EXPECT_TRUE(map.add(body, {observe(1, body, tagAt({3.0, 0.0, 2.0})),
+                               observe(2, body, tagAt({3.0, 1.0 + 0.06 * (i % 2), 2.0}))})
+                    .pose_valid);
   }
   EXPECT_EQ(map.trustedCount(), 0);  // 3 < 4 observations
-  map.add(body,
-          {observe(1, body, tagAt({3.0, 0.0, 2.0})), observe(2, body, tagAt({3.0, 1.06, 2.0}))});
+  EXPECT_TRUE(map.add(body, {observe(1, body, tagAt({3.0, 0.0, 2.0})),
+                             observe(2, body, tagAt({3.0, 1.06, 2.0}))})
+                  .pose_valid);
   const auto estimates = map.estimates();
   EXPECT_TRUE(estimates.at(0).trusted);
   EXPECT_FALSE(estimates.at(1).trusted);  // 3 cm RMS spread > 2 cm
@@ -183,10 +185,10 @@ TEST(MarkerMap, DropsTheOldestObservationsBeyondTheLimit) {
   MarkerMap map(config, bodyTCamera());
   const Eigen::Isometry3d body = vehicle(0.0, 0.0, 2.0, 0.0);
   for (int i = 0; i < 3; ++i) {
-    map.add(body, {observe(1, body, tagAt({3.0, 0.0, 2.0}))});
+    EXPECT_TRUE(map.add(body, {observe(1, body, tagAt({3.0, 0.0, 2.0}))}).pose_valid);
   }
   for (int i = 0; i < 3; ++i) {
-    map.add(body, {observe(1, body, tagAt({3.0, 0.5, 2.0}))});
+    EXPECT_TRUE(map.add(body, {observe(1, body, tagAt({3.0, 0.5, 2.0}))}).pose_valid);
   }
   EXPECT_TRUE(map.estimates().at(0).position.isApprox(Eigen::Vector3d(3.0, 0.5, 2.0), 1e-9));
 }

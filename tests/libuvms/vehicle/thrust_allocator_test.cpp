@@ -179,7 +179,7 @@ TEST(ThrustAllocator, LeastSquaresWhenTheRequestLeavesTheReachableSpace) {
                              Eigen::VectorXd::Ones(6), kAllDofs);
   Vector6d roll = Vector6d::Zero();
   roll[kRoll] = 1.0;
-  ours.allocate(roll, result);
+  EXPECT_EQ(ours.allocate(roll, result), AllocationStatus::kOk);
   const double n2 = 1.0 + 0.054 * 0.054;
   Vector6d projection = Vector6d::Zero();
   projection[kSway] = 0.054 / n2;
@@ -201,7 +201,7 @@ TEST(ThrustAllocator, WeightsShareTheLoadInverselyToTheirCost) {
   Allocation result(2);
   Vector6d w = Vector6d::Zero();
   w[kSurge] = 10.0;
-  allocator.allocate(w, result);
+  EXPECT_EQ(allocator.allocate(w, result), AllocationStatus::kOk);
   EXPECT_NEAR(result.thrust[0], 8.0, 1e-12);
   EXPECT_NEAR(result.thrust[1], 2.0, 1e-12);
 }
@@ -253,7 +253,7 @@ TEST(ThrustAllocator, AllocatesAndMapsToSetpointsWithoutAllocating) {
   }
   testing::AllocationCounter counter;
   for (const auto& w : requests) {
-    allocator.allocate(w, result);
+    EXPECT_NE(allocator.allocate(w, result), AllocationStatus::kInvalidRequest);
     thrustToSetpoints(girona(), result.thrust, setpoints);
   }
   EXPECT_EQ(counter.count(), 0U);

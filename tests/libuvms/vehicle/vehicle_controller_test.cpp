@@ -109,7 +109,7 @@ TEST(VehicleController, IntegralLimitBoundsTheCorrection) {
   double peak = 0.0;
   for (int i = 0; i < 12000; ++i) {
     input.velocity = plant.v;
-    controller.update(input, kDt);
+    EXPECT_EQ(controller.update(input, kDt), VehicleControlStatus::kOk);
     plant.step(controller.wrench(), kDt);
     peak = std::max(peak, plant.v[kSurge]);
   }
@@ -126,7 +126,7 @@ TEST(VehicleController, ClampsSetpointAndOutput) {
   // Moving fast the wrong way: the error saturates the output at max_wrench.
   input.velocity[kSurge] = -1.0;
   input.velocity[kYaw] = 1.0;
-  controller.update(input, kDt);
+  EXPECT_EQ(controller.update(input, kDt), VehicleControlStatus::kOk);
   EXPECT_DOUBLE_EQ(controller.wrench()[kSurge], 200.0);
   EXPECT_DOUBLE_EQ(controller.wrench()[kYaw], -48.64);
   controller.reset();
@@ -178,10 +178,10 @@ TEST(VehicleController, DerivativeActsOnTheMeasuredVelocity) {
   VehicleControlInput input;
   input.velocity_setpoint[kSurge] = 0.1;
   input.velocity[kSurge] = 0.0;
-  controller.update(input, 0.1);
+  EXPECT_EQ(controller.update(input, 0.1), VehicleControlStatus::kOk);
   EXPECT_NEAR(controller.wrench()[kSurge], 0.1 * 100.0, 1e-12);  // no derivative yet
   input.velocity[kSurge] = 0.02;
-  controller.update(input, 0.1);
+  EXPECT_EQ(controller.update(input, 0.1), VehicleControlStatus::kOk);
   // P = 0.08, D = -kp td dv/dt = -0.5 * 0.2 = -0.1.
   EXPECT_NEAR(controller.wrench()[kSurge], (0.08 - 0.1) * 100.0, 1e-12);
 }
@@ -190,7 +190,7 @@ TEST(VehicleController, RejectsNonFiniteInputsWithZeroWrench) {
   VehicleController controller(girona());
   VehicleControlInput input;
   input.velocity_setpoint[kSurge] = 0.2;
-  controller.update(input, kDt);
+  EXPECT_EQ(controller.update(input, kDt), VehicleControlStatus::kOk);
   const double integral = controller.integralTerm(kSurge);
   input.velocity[kYaw] = std::nan("");
   EXPECT_EQ(controller.update(input, kDt), VehicleControlStatus::kInvalidMeasurement);
@@ -215,7 +215,7 @@ TEST(VehicleController, UpdateDoesNotAllocate) {
   testing::AllocationCounter counter;
   for (int i = 0; i < 1000; ++i) {
     input.velocity[kSurge] = 0.0003 * i;
-    controller.update(input, kDt);
+    EXPECT_EQ(controller.update(input, kDt), VehicleControlStatus::kOk);
     controller.setVelocityControl(kSway, i % 100 < 50);
   }
   EXPECT_EQ(counter.count(), 0U);
