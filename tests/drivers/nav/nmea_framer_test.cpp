@@ -1,5 +1,6 @@
 #include "drivers/nav/nmea_framer.hpp"
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,21 @@ TEST(NmeaFramer, SurvivesChunkingGarbageAndBadSentences) {
     EXPECT_EQ(r[static_cast<int>(NmeaReject::kBadChecksum)], 2u);
     EXPECT_EQ(r[static_cast<int>(NmeaReject::kGarbage)], 2u);
   }
+}
+
+TEST(NmeaFramer, FindsEverySentenceInRandomBytes) {
+  std::mt19937 rng(6);
+  std::string stream;
+  for (int k = 0; k < 200; ++k) {
+    const std::size_t garbage = rng() % 300;
+    for (std::size_t i = 0; i < garbage; ++i) {
+      const char c = static_cast<char>(rng() % 128);
+      stream.push_back(c == '$' ? '#' : c);  // a '$' would start a sentence the GGA cuts
+    }
+    stream += "\r\n" + kGga;
+  }
+  NmeaFramer framer;
+  EXPECT_EQ(frame(framer, stream, 61).size(), 200u);
 }
 
 TEST(NmeaFramer, RejectsOverlongLines) {

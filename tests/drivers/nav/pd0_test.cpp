@@ -1,5 +1,6 @@
 #include "drivers/nav/pd0.hpp"
 
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -122,6 +123,40 @@ TEST(Pd0Framer, ReassemblesChunksAndResynchronizesAfterGarbage) {
     EXPECT_GT(framer.rejects()[static_cast<int>(Pd0Reject::kGarbageBytes)], 0u);
     EXPECT_EQ(framer.ensembles(), 2u);
   }
+}
+
+TEST(Pd0Framer, FindsEveryEnsembleInRandomBytes) {
+  // Random bytes (with many 0x7F, so false starts with random lengths)
+  // between ensembles: each ensemble still comes out, nothing else does.
+  std::mt19937 rng(4);
+  std::vector<std::uint8_t> stream;
+  std::vector<std::uint32_t> expected;
+  for (std::uint16_t k = 0; k < 50; ++k) {
+    const std::size_t garbage = rng() % 3000;
+    for (std::size_t i = 0; i < garbage; ++i) {
+      stream.push_back(rng() % 4 == 0 ? 0x7F : static_cast<std::uint8_t>(rng()));
+    }
+    Pd0Fields f;
+    f.ensemble = k;
+    const std::vector<std::uint8_t> e = writePd0(f);
+    stream.insert(stream.end(), e.begin(), e.end());
+    expected.push_back(k);
+  }
+  // A live stream goes on; here 4 kB of zeros after the last ensemble let a
+  // false start that claims bytes beyond it fail, as later data would.
+  stream.insert(stream.end(), Pd0Framer::kCapacity, 0x00);
+  Pd0Framer framer;
+  Pd0Ensemble e;
+  std::vector<std::uint32_t> found;
+  for (std::size_t at = 0; at < stream.size();) {
+    at += framer.feed(stream.data() + at, std::min<std::size_t>(97, stream.size() - at));
+    while (framer.next(e))
+      found.push_back(e.variable.ensemble_number);
+  }
+  // A false start whose length field spans the next real ensemble delays
+  // it until the false one fails its checksum; it is never lost unless the
+  // random bytes happen to checksum correctly (1 in 65536 per false start).
+  EXPECT_EQ(found, expected);
 }
 
 TEST(Pd0Framer, DecodesWithoutAllocating) {
