@@ -1,6 +1,6 @@
 # uvms::nav — navigation sensor drivers: Teledyne PD0/PD6 DVLs and NMEA 0183
-# AHRS, GPS and depth sensors over the byte transports of drivers/serial.
-# Its own target so that the split of uvms_drivers does not touch it.
+# AHRS, GPS, depth and INS drivers over the byte transports (uvms::transports).
+# Its own library: it needs the transports, none of the device drivers.
 uvms_library(uvms_nav ALIAS nav
   SOURCES
     nmea_framer.cpp
@@ -11,4 +11,4 @@ uvms_library(uvms_nav ALIAS nav
     dvl_driver.cpp
     nmea_nav_driver.cpp
     ins_nmea_driver.cpp
-  DEPS uvms::core uvms::drivers)
+  DEPS uvms::core uvms::transports)

@@ -12,6 +12,6 @@ function(uvms_benchmark name)
   uvms_target_warnings(${name})
 endfunction()
 
-foreach(dir actuation bt drivers force kinematics localization mission sim telemetry tp)
+foreach(dir actuation bt drivers force kinematics localization mission navigation sim telemetry tp)
   add_subdirectory(${dir})
 endforeach()
