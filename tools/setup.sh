@@ -36,7 +36,7 @@ DEBIAN_PACKAGES=(
   libopencv-dev libapriltag-dev libceres-dev libyaml-cpp-dev
   liblcm-dev liblcm-bin liblcm-java libjchart2d-java libglib2.0-dev default-jdk-headless
   libgtest-dev libgmock-dev googletest libbenchmark-dev
-  python3 python3-venv python3-dev can-utils
+  python3 python3-venv python3-dev can-utils graphviz
 )
 
 # For `cross` and `test`: the aarch64 compilers and qemu-user. The target's

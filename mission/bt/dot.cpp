@@ -2,6 +2,8 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace uvms::bt {
 namespace {
@@ -50,6 +52,9 @@ const char* shape(const NodeFactory& factory, const std::string& type) {
   return "shape=box";
 }
 
+// Node statements carry the attributes; edge statements only join two
+// declared ids (written after the tree's nodes). Attributes on an edge
+// statement would label the edge and leave its nodes bare ellipses.
 class DotWriter {
  public:
   DotWriter(const NodeFactory& factory, std::ostream& out) : factory_(factory), out_(out) {}
@@ -58,7 +63,11 @@ class DotWriter {
     out_ << "  subgraph cluster_" << clusters_++ << " {\n    label=\"" << escaped(tree.id)
          << "\";\n";
     if (tree.root) {
-      roots_[tree.id] = node(*tree.root);
+      std::vector<std::pair<std::string, std::string>> edges;
+      roots_[tree.id] = node(*tree.root, edges);
+      for (const auto& [parent, child] : edges) {
+        out_ << "    " << parent << " -> " << child << ";\n";
+      }
     }
     out_ << "  }\n";
   }
@@ -73,14 +82,16 @@ class DotWriter {
   }
 
  private:
-  std::string node(const NodeDef& def) {
+  // Declares `def` and its descendants (pre-order) and appends the
+  // parent -> child edges to `edges`, each parent's in child order.
+  std::string node(const NodeDef& def, std::vector<std::pair<std::string, std::string>>& edges) {
     const std::string id = "n" + std::to_string(count_++);
-    std::string label = def.type;
+    std::string label = escaped(def.type);
     if (!def.name.empty()) {
-      label = def.name + "\\n" + def.type;
+      label = escaped(def.name) + "\\n" + label;
     }
     if (!def.subtree.empty()) {
-      label += " " + def.subtree;
+      label += " " + escaped(def.subtree);
       calls_.emplace_back(id, def.subtree);
     }
     for (const PortValueDef& port : def.ports) {
@@ -88,7 +99,8 @@ class DotWriter {
     }
     out_ << "    " << id << " [label=\"" << label << "\", " << shape(factory_, def.type) << "];\n";
     for (const NodeDef& child : def.children) {
-      out_ << "    " << id << " -> " << node(child) << ";\n";
+      const std::string child_id = node(child, edges);
+      edges.emplace_back(id, child_id);
     }
     return id;
   }
@@ -104,7 +116,8 @@ class DotWriter {
 }  // namespace
 
 void writeDot(const TreeDocument& document, const NodeFactory& factory, std::ostream& out) {
-  out << "digraph behavior_trees {\n  node [fontname=\"Helvetica\"];\n";
+  // ordering=out: children are drawn left to right in tick order.
+  out << "digraph behavior_trees {\n  ordering=out;\n  node [fontname=\"Helvetica\"];\n";
   DotWriter writer(factory, out);
   for (const TreeDef& tree : document.trees) {
     writer.tree(tree);

@@ -3,7 +3,9 @@
 // Graphviz view of tree definitions (bt_check --dot): one cluster per tree,
 // nodes shaped by kind (action: box, condition: ellipse, control: rounded
 // box, decorator: hexagon, SubTree: folder with a dashed edge to the root of
-// the tree it runs), port bindings in the label.
+// the tree it runs), port bindings in the label, children left to right in
+// tick order (ordering=out). tests/mission/bt/test_bt_dot.py renders it with
+// Graphviz and checks the SVG.
 
 #include <ostream>
 

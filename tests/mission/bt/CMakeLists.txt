@@ -12,6 +12,8 @@ uvms_pytest(bt_tools FILE test_bt_tools.py
 add_test(NAME bt_run_demo COMMAND bt_run ${CMAKE_CURRENT_SOURCE_DIR}/data/demo.yaml)
 set_tests_properties(bt_run_demo PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "3 Demo/mission/guarded/Timeout/approach RUNNING->IDLE \\(halted\\)")
+# bt_check --dot rendered by Graphviz, the SVG checked (interop: dot is the peer).
+uvms_pytest(bt_dot FILE test_bt_dot.py ARGS --bt-check $<TARGET_FILE:bt_check>)
 # docs/nodes.md is generated from the registrations; stale means failed.
 add_test(NAME bt_node_reference_doc COMMAND ${CMAKE_COMMAND}
   -DBT_CHECK=$<TARGET_FILE:bt_check> -DDOC=${PROJECT_SOURCE_DIR}/docs/nodes.md
