@@ -1,10 +1,12 @@
-target_sources(uvms_mission PRIVATE
-  bookkeeping_nodes.cpp
-  controller_nodes.cpp
-  force_nodes.cpp
-  localization_nodes.cpp
-  magnet_nodes.cpp
-  mission_nodes.cpp
-  node_support.cpp
-  task_nodes.cpp
-  vehicle_nodes.cpp)
+uvms_library(uvms_mission_nodes ALIAS mission_nodes
+  SOURCES
+    bookkeeping_nodes.cpp
+    controller_nodes.cpp
+    force_nodes.cpp
+    localization_nodes.cpp
+    magnet_nodes.cpp
+    mission_nodes.cpp
+    node_support.cpp
+    task_nodes.cpp
+    vehicle_nodes.cpp
+  DEPS uvms::bt)

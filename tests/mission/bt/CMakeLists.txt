@@ -24,6 +24,4 @@ set_tests_properties(bt_check_bad PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "3 error\\(s\\), 1 warning\\(s\\)")
 
 # Replay on the mission trees needs the mission's node types (issue 9).
-if(TARGET uvms_mission)
-  uvms_gtest(bt_mission_replay_test SOURCES mission_replay_test.cpp DEPS uvms::bt uvms::mission)
-endif()
+uvms_gtest(bt_mission_replay_test SOURCES mission_replay_test.cpp DEPS uvms::bt uvms::mission_nodes)
