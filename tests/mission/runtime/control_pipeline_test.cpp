@@ -97,8 +97,8 @@ TEST_F(Pipeline, TheTickAllocatesNothingOnAnyMissionPath) {
       pipeline.data().oMf[static_cast<std::size_t>(pipeline.model().roleFrame("probe_tip"))];
   JointControlStage& joints = pipeline.jointControl();
   const int eca = joints.findArm("eca");
-  const int unfold = joints.findTrajectory(eca, "eca_unfold");
-  ASSERT_GE(unfold, 0);
+  const int fold = joints.findTrajectory(eca, "eca_fold");
+  ASSERT_GE(fold, 0);
   uvms::testing::AllocationCounter counter;
   const auto run = [&](int ticks) {
     for (int i = 0; i < ticks; ++i) {
@@ -113,7 +113,7 @@ TEST_F(Pipeline, TheTickAllocatesNothingOnAnyMissionPath) {
   run(200);
   allocations += counter.count();
   // A trajectory on the ECA (the switch itself is a tree-tick call, not timed).
-  ASSERT_EQ(joints.startTrajectory(eca, unfold, now), "");
+  ASSERT_EQ(joints.startTrajectory(eca, fold, now), "");
   counter = {};
   run(200);
   allocations += counter.count();

@@ -59,7 +59,7 @@ TEST_F(Runtime, NamesResolveToHandlesOrToNothing) {
   ASSERT_TRUE(bravo.has_value());
   EXPECT_TRUE(runtime.findTrajectory(*bravo, "bravo_unfold").has_value());
   // A trajectory of the other arm is not the Bravo's.
-  EXPECT_FALSE(runtime.findTrajectory(*bravo, "eca_unfold").has_value());
+  EXPECT_FALSE(runtime.findTrajectory(*bravo, "eca_fold").has_value());
   EXPECT_TRUE(runtime.findTask("auv_velocity").has_value());
 }
 
@@ -91,7 +91,8 @@ TEST_F(Runtime, RefusedCommandsComeBackWithTheirReason) {
       runtime.setVelocityFeedForward(task("auv_heading"), BodyTwist::Zero());
   EXPECT_FALSE(twist);
   EXPECT_NE(twist.reason.find("auv_heading"), std::string::npos) << twist.reason;
-  // Both velocity controllers of the ECA cannot run with its trajectory controller.
+  // The ECA's trajectory controller cannot start while its velocity controller
+  // claims the same joints.
   const CommandOutcome clash =
       runtime.switchControllers({*runtime.findController("eca_trajectory")}, {});
   EXPECT_FALSE(clash);
@@ -129,7 +130,7 @@ TEST_F(Runtime, ContactPositionErrorIgnoresTheProbeAxis) {
 
 TEST_F(Runtime, TrajectoriesRunOnTheArmsTrajectoryController) {
   const ArmId eca = *runtime.findArm("eca");
-  ASSERT_TRUE(runtime.startTrajectory(eca, *runtime.findTrajectory(eca, "eca_unfold")));
+  ASSERT_TRUE(runtime.startTrajectory(eca, *runtime.findTrajectory(eca, "eca_fold")));
   tick();
   EXPECT_EQ(runtime.trajectoryProgress(eca), Progress::kRunning);
   ASSERT_TRUE(runtime.cancelTrajectory(eca));
