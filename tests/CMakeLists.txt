@@ -52,7 +52,8 @@ add_subdirectory(support)
 foreach(dir
     libuvms/common libuvms/config libuvms/model libuvms/kinematics libuvms/tp libuvms/force
     libuvms/vehicle libuvms/control libuvms/localization libuvms/navigation
-    drivers/can drivers/serial drivers/hardware drivers/vision drivers/sim drivers/nav
+    drivers/common drivers/can drivers/serial drivers/hardware drivers/vision drivers/sim
+    drivers/nav
     mission/bt mission/nodes mission/runtime mission/trees
     apps interop e2e)
   add_subdirectory(${dir})

@@ -8,6 +8,7 @@ target_sources(uvms_transports PRIVATE
   slcan_transport.cpp
   socketcan_transport.cpp
   candump_log.cpp
+  hex_text.cpp
   can_transport_config.cpp)
 target_sources(uvms_drivers PRIVATE
   dronecan_bits.cpp

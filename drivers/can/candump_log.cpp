@@ -5,25 +5,13 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "drivers/can/hex_text.hpp"
 #include "drivers/serial/transport_error.hpp"
 
 namespace uvms::drivers {
 namespace {
 
 constexpr std::uint32_t kErrorFlag = 0x20000000U;  // CAN_ERR_FLAG of linux/can.h
-
-int hexDigit(char c) noexcept {
-  if (c >= '0' && c <= '9') {
-    return c - '0';
-  }
-  if (c >= 'A' && c <= 'F') {
-    return c - 'A' + 10;
-  }
-  if (c >= 'a' && c <= 'f') {
-    return c - 'a' + 10;
-  }
-  return -1;
-}
 
 }  // namespace
 
@@ -52,11 +40,7 @@ std::size_t formatCandumpLine(const CanFrame& frame, double stamp, const char* c
   if (frame.remote) {
     out[at++] = 'R';
   } else {
-    constexpr char kHex[] = "0123456789ABCDEF";
-    for (std::size_t i = 0; i < frame.dlc; ++i) {
-      out[at++] = kHex[frame.data[i] >> 4];
-      out[at++] = kHex[frame.data[i] & 0xF];
-    }
+    at = static_cast<std::size_t>(writeHexBytes(frame.data.data(), frame.dlc, out + at) - out);
   }
   out[at++] = '\n';
   out[at] = '\0';
@@ -109,12 +93,8 @@ bool parseCandumpLine(const std::string& line, CandumpRecord& record) {
     return false;
   }
   std::uint32_t id = 0;
-  for (std::size_t i = 0; i < hash; ++i) {
-    const int digit = hexDigit(text[i]);
-    if (digit < 0) {
-      return false;
-    }
-    id = (id << 4) | static_cast<std::uint32_t>(digit);
+  if (!parseHex(text.data(), hash, id)) {
+    return false;
   }
   CanFrame frame;
   frame.extended = hash == 8;
@@ -140,13 +120,8 @@ bool parseCandumpLine(const std::string& line, CandumpRecord& record) {
       return false;
     }
     frame.dlc = static_cast<std::uint8_t>(data.size() / 2);
-    for (std::size_t i = 0; i < frame.dlc; ++i) {
-      const int hi = hexDigit(data[2 * i]);
-      const int lo = hexDigit(data[2 * i + 1]);
-      if (hi < 0 || lo < 0) {
-        return false;
-      }
-      frame.data[i] = static_cast<std::uint8_t>(hi * 16 + lo);
+    if (!parseHexBytes(data.data(), frame.dlc, frame.data.data())) {
+      return false;
     }
   }
   frame.stamp = stamp;

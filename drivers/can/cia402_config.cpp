@@ -1,9 +1,5 @@
 #include "drivers/can/cia402_config.hpp"
 
-#include <set>
-
-#include "drivers/common/config_int.hpp"
-
 namespace uvms::drivers {
 
 Cia402Config parseCia402Config(const ConfigNode& node, const Model& model,
@@ -36,40 +32,17 @@ Cia402Config parseCia402Config(const ConfigNode& node, const Model& model,
   } else if (node.has("profile_velocity")) {
     node["profile_velocity"].fail("only for mode: position");
   }
-  std::set<int> ids;
-  for (const ConfigNode& entry : node["joints"].elements()) {
-    entry.expectOnly(
-        {"name", "node_id", "counts_per_unit", "velocity_counts_per_unit", "direction", "offset"});
-    Cia402JointConfig joint;
-    joint.name = entry.get<std::string>("name");
-    const int index = model.findJoint(joint.name);
-    if (index < 0) {
-      entry["name"].fail("no joint '" + joint.name + "' in the model");
-    }
-    const Joint& model_joint = model.joints[static_cast<std::size_t>(index)];
-    if (model_joint.type == JointType::kFixed) {
-      entry["name"].fail("joint '" + joint.name + "' is fixed");
-    }
-    const int id = intInRange(entry, "node_id", 1, 127);
-    if (!ids.insert(id).second) {
-      entry["node_id"].fail("node_id " + std::to_string(id) + " used twice");
-    }
-    joint.node_id = static_cast<std::uint8_t>(id);
-    joint.counts_per_unit = entry.getInRange("counts_per_unit", 1e-6, 1e12);
-    joint.velocity_counts_per_unit =
-        entry.getInRange("velocity_counts_per_unit", 1e-6, 1e12, joint.counts_per_unit);
-    joint.direction = entry.get<double>("direction", 1.0);
-    if (joint.direction != 1.0 && joint.direction != -1.0) {
-      entry["direction"].fail("expected 1 or -1");
-    }
-    joint.offset = entry.getInRange("offset", -1e3, 1e3, 0.0);
-    joint.lower = model_joint.lower;
-    joint.upper = model_joint.upper;
-    joint.velocity_limit = model_joint.velocity_limit;
-    config.joints.push_back(joint);
-  }
-  if (config.joints.empty()) {
-    node["joints"].fail("at least one joint is required");
+  // Velocity mode drives the arm's revolute joints; position mode also the
+  // prismatic piston. Encoder offsets are bounded only as a sanity check.
+  DeviceJointRules rules{"node_id", 1, 127, 1e3, !config.position_mode, {}};
+  rules.driver_keys = {"counts_per_unit", "velocity_counts_per_unit"};
+  const std::vector<DeviceJointConfig> joints = readDeviceJoints(node, model, rules);
+  const std::vector<ConfigNode> entries = node["joints"].elements();
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const double counts = entries[i].getInRange("counts_per_unit", 1e-6, 1e12);
+    const double velocity_counts =
+        entries[i].getInRange("velocity_counts_per_unit", 1e-6, 1e12, counts);
+    config.joints.push_back(Cia402JointConfig{joints[i], counts, velocity_counts});
   }
   return config;
 }

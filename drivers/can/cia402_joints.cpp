@@ -43,7 +43,7 @@ Cia402Joints::Cia402Joints(const Cia402Config& config, std::shared_ptr<CanBus> b
   for (const Cia402JointConfig& joint : config_.joints) {
     names_.push_back(joint.name);
     Cia402NodeInfo info;
-    info.node_id = joint.node_id;
+    info.node_id = joint.id;
     info_.push_back(info);
   }
   nodes_.resize(config_.joints.size());
@@ -71,7 +71,7 @@ int Cia402Joints::nodeIndex(std::uint8_t node_id) const noexcept {
 void Cia402Joints::buildSteps(std::size_t i) {
   using namespace canopen;
   const Cia402JointConfig& joint = config_.joints[i];
-  const std::uint32_t id = joint.node_id;
+  const std::uint32_t id = joint.id;
   std::vector<Step>& steps = nodes_[i].steps;
   steps.clear();
   auto write = [&](std::uint16_t index, std::uint8_t sub, std::uint8_t size, std::uint32_t value) {
@@ -144,7 +144,7 @@ void Cia402Joints::sendNmt(std::uint8_t command, std::uint8_t node) noexcept {
 void Cia402Joints::sendRpdo(std::size_t i, std::uint16_t controlword,
                             std::int32_t target) noexcept {
   CanFrame frame;
-  frame.id = canopen::kRpdo1 + config_.joints[i].node_id;
+  frame.id = canopen::kRpdo1 + config_.joints[i].id;
   frame.dlc = 6;
   frame.data[0] = static_cast<std::uint8_t>(controlword & 0xFF);
   frame.data[1] = static_cast<std::uint8_t>(controlword >> 8);
@@ -196,7 +196,6 @@ void Cia402Joints::onFrame(const CanFrame& frame, double now) noexcept {
       case canopen::SdoResult::kDone:
         if (step.store == 0) {
           info.vendor_id = value;
-          info.identity_known = true;
         } else if (step.store == 1) {
           info.product_code = value;
         } else if (step.store == 2) {
@@ -232,11 +231,11 @@ void Cia402Joints::runConfiguration(std::size_t i, double now) noexcept {
     return;
   }
   if (node.step >= node.steps.size()) {
-    sendNmt(canopen::kNmtStart, config_.joints[i].node_id);
+    sendNmt(canopen::kNmtStart, config_.joints[i].id);
     node.stage = Stage::kStartingNmt;
     return;
   }
-  bus_->send(canopen::sdoRequestFrame(config_.joints[i].node_id, node.steps[node.step].request));
+  bus_->send(canopen::sdoRequestFrame(config_.joints[i].id, node.steps[node.step].request));
   node.outstanding = true;
   node.sent_at = now;
 }
@@ -397,7 +396,7 @@ void Cia402Joints::stop() noexcept {
     for (std::size_t i = 0; i < nodes_.size(); ++i) {
       const std::int32_t hold = config_.position_mode ? nodes_[i].position_counts : 0;
       sendRpdo(i, canopen::controlwordSafe(info_[i].drive_state), hold);
-      sendNmt(canopen::kNmtPreOperational, config_.joints[i].node_id);
+      sendNmt(canopen::kNmtPreOperational, config_.joints[i].id);
     }
   }
   health_.state = DeviceState::kOffline;

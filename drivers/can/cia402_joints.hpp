@@ -36,8 +36,7 @@ struct Cia402NodeInfo {
   std::uint16_t statusword = 0;
   canopen::DriveState drive_state = canopen::DriveState::kNotReadyToSwitchOn;
   double last_feedback = -1.0;  ///< [s] last TPDO1
-  bool identity_known = false;
-  std::uint32_t vendor_id = 0;
+  std::uint32_t vendor_id = 0;  ///< 0 until the identity object was read
   std::uint32_t product_code = 0;
   std::uint32_t revision = 0;
   std::uint16_t last_emergency = 0;  ///< last EMCY error code (0 = none)

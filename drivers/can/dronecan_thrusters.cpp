@@ -157,7 +157,6 @@ void DroneCanThrusters::onFrame(const CanFrame& frame, double now) noexcept {
   if (h.data_type_id == dronecan::kNodeStatusId) {
     if (dronecan::decodeNodeStatus(transfer.payload, transfer.size, node.status)) {
       node.seen = true;
-      node.last_seen = now;
     }
     return;
   }
@@ -169,7 +168,6 @@ void DroneCanThrusters::onFrame(const CanFrame& frame, double now) noexcept {
     return;
   }
   node.seen = true;
-  node.last_seen = now;
   for (std::size_t i = 0; i < config_.esc_index.size(); ++i) {
     if (config_.esc_index[i] != status.esc_index) {
       continue;

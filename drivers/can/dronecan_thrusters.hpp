@@ -40,7 +40,6 @@ DroneCanThrustersConfig parseDroneCanThrustersConfig(const ConfigNode& node);
 /// What the driver knows of another node on the bus (for the bring-up tool).
 struct DroneCanNode {
   bool seen = false;
-  double last_seen = -1.0;  ///< [s]
   dronecan::NodeStatus status;
   bool has_info = false;
   dronecan::NodeInfo info;

@@ -1,36 +1,8 @@
 #include "drivers/can/slcan_codec.hpp"
 
+#include "drivers/can/hex_text.hpp"
+
 namespace uvms::drivers {
-namespace {
-
-constexpr char kHex[] = "0123456789ABCDEF";
-
-int hexValue(char c) noexcept {
-  if (c >= '0' && c <= '9') {
-    return c - '0';
-  }
-  if (c >= 'A' && c <= 'F') {
-    return c - 'A' + 10;
-  }
-  if (c >= 'a' && c <= 'f') {
-    return c - 'a' + 10;
-  }
-  return -1;
-}
-
-bool parseHex(const char* text, std::size_t digits, std::uint32_t& value) noexcept {
-  value = 0;
-  for (std::size_t i = 0; i < digits; ++i) {
-    const int v = hexValue(text[i]);
-    if (v < 0) {
-      return false;
-    }
-    value = (value << 4) | static_cast<std::uint32_t>(v);
-  }
-  return true;
-}
-
-}  // namespace
 
 int slcanBitrateCode(int bitrate) noexcept {
   switch (bitrate) {
@@ -67,20 +39,15 @@ std::size_t formatSlcanFrame(const CanFrame& frame, char* out, std::size_t capac
   if (capacity < length) {
     return 0;
   }
-  std::size_t at = 0;
-  out[at++] = frame.remote ? (frame.extended ? 'R' : 'r') : (frame.extended ? 'T' : 't');
-  for (std::size_t i = 0; i < id_digits; ++i) {
-    out[at++] = kHex[(frame.id >> (4 * (id_digits - 1 - i))) & 0xF];
-  }
-  out[at++] = static_cast<char>('0' + frame.dlc);
+  char* at = out;
+  *at++ = frame.remote ? (frame.extended ? 'R' : 'r') : (frame.extended ? 'T' : 't');
+  at = writeHex(frame.id, id_digits, at);
+  *at++ = static_cast<char>('0' + frame.dlc);
   if (!frame.remote) {
-    for (std::size_t i = 0; i < frame.dlc; ++i) {
-      out[at++] = kHex[frame.data[i] >> 4];
-      out[at++] = kHex[frame.data[i] & 0xF];
-    }
+    at = writeHexBytes(frame.data.data(), frame.dlc, at);
   }
-  out[at++] = '\r';
-  return at;
+  *at++ = '\r';
+  return static_cast<std::size_t>(at - out);
 }
 
 SlcanLine parseSlcanLine(const char* line, std::size_t length, CanFrame& frame) noexcept {
@@ -104,11 +71,11 @@ SlcanLine parseSlcanLine(const char* line, std::size_t length, CanFrame& frame) 
   if (!parseHex(line + 1, id_digits, id) || id > (extended ? 0x1FFFFFFFU : 0x7FFU)) {
     return SlcanLine::kMalformed;
   }
-  const int dlc = hexValue(line[1 + id_digits]);
-  if (dlc < 0 || dlc > 8) {
+  std::uint32_t dlc = 0;
+  if (!parseHex(line + 1 + id_digits, 1, dlc) || dlc > 8) {
     return SlcanLine::kMalformed;
   }
-  const std::size_t data_digits = remote ? 0 : 2U * static_cast<std::size_t>(dlc);
+  const std::size_t data_digits = remote ? 0 : 2U * dlc;
   const std::size_t frame_length = 1 + id_digits + 1 + data_digits;
   // Exactly the frame, or the frame plus a 4-digit adapter timestamp.
   if (length != frame_length && length != frame_length + 4) {
@@ -119,12 +86,8 @@ SlcanLine parseSlcanLine(const char* line, std::size_t length, CanFrame& frame) 
   decoded.extended = extended;
   decoded.remote = remote;
   decoded.dlc = static_cast<std::uint8_t>(dlc);
-  for (std::size_t i = 0; i < data_digits / 2; ++i) {
-    std::uint32_t byte = 0;
-    if (!parseHex(line + 2 + id_digits + 2 * i, 2, byte)) {
-      return SlcanLine::kMalformed;
-    }
-    decoded.data[i] = static_cast<std::uint8_t>(byte);
+  if (!parseHexBytes(line + 2 + id_digits, data_digits / 2, decoded.data.data())) {
+    return SlcanLine::kMalformed;
   }
   std::uint32_t stamp = 0;
   if (length == frame_length + 4 && !parseHex(line + frame_length, 4, stamp)) {

@@ -1,7 +1,11 @@
 #pragma once
 
 // Joints driven by one device: an arm (ECA joints 1-4, Bravo joints 1-6) or
-// the ECA magnet piston. Joint order and names are those of the uvms::Model.
+// the ECA magnet piston. The device's columns (feedback and commands) are in
+// its own order, the one its configuration lists (the Model's arm for the
+// simulator), and jointNames() gives the Model joint of each column: the
+// mission maps columns onto the Model by these names, never by position, so
+// reordering a device's joints in YAML cannot miswire an arm.
 
 #include <string>
 #include <vector>
@@ -23,7 +27,7 @@ struct JointFeedback {
 /// A device with servoed joints accepting velocity or position commands.
 class JointDevice : public Device {
  public:
-  /// Joint names in command/feedback order (the Model's names).
+  /// The Model joint name of each column, in command/feedback order.
   virtual const std::vector<std::string>& jointNames() const noexcept = 0;
   virtual const JointFeedback& feedback() const noexcept = 0;
   /// Velocity setpoints [rad/s or m/s], sent at the next update(); the

@@ -26,7 +26,7 @@ BravoArm::BravoArm(const BravoConfig& config, std::shared_ptr<bpl::Link> link)
   for (const BravoJointConfig& joint : config_.joints) {
     names_.push_back(joint.name);
     BravoDeviceInfo info;
-    info.device_id = joint.device_id;
+    info.device_id = joint.id;
     devices_.push_back(info);
   }
   position_stamp_.assign(config_.joints.size(), -1.0);
@@ -43,7 +43,7 @@ BravoArm::~BravoArm() {
 
 int BravoArm::jointIndex(std::uint8_t device_id) const noexcept {
   for (std::size_t i = 0; i < config_.joints.size(); ++i) {
-    if (config_.joints[i].device_id == device_id) {
+    if (config_.joints[i].id == device_id) {
       return static_cast<int>(i);
     }
   }
@@ -102,13 +102,13 @@ void BravoArm::sendEnable() noexcept {
     if (config_.heartbeat) {
       const std::uint8_t streamed[] = {bpl::kPosition, bpl::kVelocity, bpl::kMode};
       const auto rate = static_cast<std::uint8_t>(config_.heartbeat_rate);
-      link_->queue(joint.device_id, bpl::kHeartbeatSet, streamed, sizeof(streamed));
-      link_->queue(joint.device_id, bpl::kHeartbeatFrequency, &rate, 1);
+      link_->queue(joint.id, bpl::kHeartbeatSet, streamed, sizeof(streamed));
+      link_->queue(joint.id, bpl::kHeartbeatFrequency, &rate, 1);
     }
-    link_->queue(joint.device_id, bpl::kMode, &velocity_mode, 1);
-    link_->queueFloats(joint.device_id, bpl::kVelocity, &zero, 1);
+    link_->queue(joint.id, bpl::kMode, &velocity_mode, 1);
+    link_->queueFloats(joint.id, bpl::kVelocity, &zero, 1);
     const std::uint8_t requested[] = {bpl::kMode, bpl::kPosition, bpl::kSoftwareVersion};
-    link_->queue(joint.device_id, bpl::kRequest, requested, sizeof(requested));
+    link_->queue(joint.id, bpl::kRequest, requested, sizeof(requested));
   }
   link_->flush();
 }
@@ -118,12 +118,12 @@ void BravoArm::sendSafeState() noexcept {
   const std::uint8_t disable = bpl::kModeDisable;
   const std::uint8_t stream_off = 0;
   for (const BravoJointConfig& joint : config_.joints) {
-    link_->queueFloats(joint.device_id, bpl::kVelocity, &zero, 1);
+    link_->queueFloats(joint.id, bpl::kVelocity, &zero, 1);
   }
   for (const BravoJointConfig& joint : config_.joints) {
-    link_->queue(joint.device_id, bpl::kMode, &disable, 1);
+    link_->queue(joint.id, bpl::kMode, &disable, 1);
     if (config_.heartbeat) {
-      link_->queue(joint.device_id, bpl::kHeartbeatFrequency, &stream_off, 1);
+      link_->queue(joint.id, bpl::kHeartbeatFrequency, &stream_off, 1);
     }
   }
   link_->flush();
@@ -195,7 +195,7 @@ void BravoArm::update(double now) noexcept {
     const BravoJointConfig& joint = config_.joints[i];
     const double velocity = ok ? command_[static_cast<Eigen::Index>(i)] : 0.0;
     const auto device_velocity = static_cast<float>(joint.direction * velocity);
-    link_->queueFloats(joint.device_id, bpl::kVelocity, &device_velocity, 1);
+    link_->queueFloats(joint.id, bpl::kVelocity, &device_velocity, 1);
   }
   if (!config_.heartbeat) {
     const std::uint8_t requested[] = {bpl::kPosition, bpl::kVelocity, bpl::kMode};

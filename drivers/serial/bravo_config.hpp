@@ -7,28 +7,22 @@
 #include <string>
 #include <vector>
 
+#include "drivers/common/device_joint_config.hpp"
 #include "drivers/serial/transport_config.hpp"
 #include "libuvms/config/config_node.hpp"
 #include "libuvms/model/model.hpp"
 
 namespace uvms::drivers {
 
-/// One Bravo joint: which BPL device drives it and how its angle maps to the URDF.
-struct BravoJointConfig {
-  std::string name;            ///< URDF joint name
-  std::uint8_t device_id = 0;  ///< BPL device ID (0x07 base ... 0x02 wrist rotate)
-  /// q_urdf = direction * angle_device + offset, then unwrapped into [lower, upper].
-  double direction = 1.0;
-  double offset = 0.0;          ///< [rad]
-  double lower = 0.0;           ///< [rad] from the URDF
-  double upper = 0.0;           ///< [rad] from the URDF
-  double velocity_limit = 0.0;  ///< [rad/s] from the URDF; commands are clamped to it
-};
+/// One Bravo joint: `id` is its BPL device ID (0x07 base ... 0x02 wrist
+/// rotate); the mapped angle is unwrapped into [lower, upper] and velocity
+/// commands are clamped to velocity_limit.
+using BravoJointConfig = DeviceJointConfig;
 
 /// The whole arm: link, joints, feedback scheme and watchdogs.
 struct BravoConfig {
   ByteTransportConfig transport;
-  std::vector<BravoJointConfig> joints;
+  std::vector<BravoJointConfig> joints;  ///< in command order
   /// true: the arm streams POSITION/VELOCITY/MODE (HEARTBEAT_SET); false:
   /// the driver REQUESTs them every tick.
   bool heartbeat = true;

@@ -218,8 +218,6 @@ void Plant::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& dx, bool record)
     return;
   }
   outputs_.thrust = thrust_work_;
-  outputs_.thrust_wrench = thrust;
-  outputs_.restoring_wrench = restoring;
   outputs_.contact_wrench = contact;
   outputs_.probe_penetration = probe_surface.penetration;
   outputs_.probe_force = probe_force;

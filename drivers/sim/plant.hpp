@@ -57,8 +57,6 @@ struct PlantState {
 /// Forces at the current state.
 struct PlantOutputs {
   Eigen::VectorXd thrust;                                 ///< [N] per thruster
-  Vector6d thrust_wrench = Vector6d::Zero();              ///< body wrench about base_link
-  Vector6d restoring_wrench = Vector6d::Zero();           ///< weight and buoyancy, body
   Vector6d contact_wrench = Vector6d::Zero();             ///< probe + magnet, body
   double probe_penetration = 0.0;                         ///< [m] (> 0: in contact)
   Eigen::Vector3d probe_force = Eigen::Vector3d::Zero();  ///< [N] NED, on the tip

@@ -1,6 +1,7 @@
 uvms_gtest(slcan_test SOURCES slcan_test.cpp DEPS uvms::transports)
 uvms_gtest(candump_log_test SOURCES candump_log_test.cpp DEPS uvms::transports)
 uvms_gtest(socketcan_test SOURCES socketcan_test.cpp DEPS uvms::transports)
+uvms_gtest(hex_text_test SOURCES hex_text_test.cpp DEPS uvms::transports)
 uvms_gtest(dronecan_test SOURCES dronecan_test.cpp DEPS uvms::drivers)
 uvms_gtest(dronecan_thrusters_test SOURCES dronecan_thrusters_test.cpp DEPS uvms::drivers)
 uvms_gtest(cia402_test SOURCES cia402_test.cpp DEPS uvms::drivers)

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -147,7 +149,8 @@ struct FakeDrive {
   }
 };
 
-const char* kArmYaml = R"(
+// The ECA arm's section without its joints.
+const std::string kArmSection = R"(
 bus: arm
 mode: velocity
 heartbeat_period: 0.05
@@ -157,6 +160,8 @@ feedback_timeout: 0.05
 sdo_timeout: 0.05
 start_timeout: 3.0
 acceleration: 0.5
+)";
+const std::string kArmYaml = kArmSection + R"(
 joints:
   - {name: eca_joint1, node_id: 1, counts_per_unit: 10000}
   - {name: eca_joint2, node_id: 2, counts_per_unit: 10000, direction: -1, offset: 0.1}
@@ -164,7 +169,7 @@ joints:
 
 class Cia402JointsTest : public ::testing::Test {
  protected:
-  explicit Cia402JointsTest(const char* yaml = kArmYaml)
+  explicit Cia402JointsTest(const std::string& yaml = kArmYaml)
       : bus_(std::make_shared<CanBus>(std::make_unique<testing::MemoryCanTransport>(can_))),
         joints_(parseCia402Config(ConfigNode::parse(yaml, "eca.yaml"), uvms::testing::girona1000(),
                                   "eca_arm"),
@@ -389,6 +394,33 @@ TEST_F(PistonTest, ProfilePositionWithTheNewSetPointHandshake) {
     tick();
   }
   EXPECT_EQ(drives_[0].target, 8000);
+}
+
+// The joints listed against node order, with different encoder scales: each
+// column of jointNames(), commands and feedback belongs to the drive its
+// entry names (the device bridge maps them onto the Model by name).
+const std::string kSwappedYaml = kArmSection + R"(
+joints:
+  - {name: eca_joint2, node_id: 1, counts_per_unit: 10000}
+  - {name: eca_joint1, node_id: 2, counts_per_unit: 20000}
+)";
+
+class SwappedJointsTest : public Cia402JointsTest {
+ protected:
+  SwappedJointsTest() : Cia402JointsTest(kSwappedYaml) {}
+};
+
+TEST_F(SwappedJointsTest, NamesCommandsAndFeedbackFollowTheConfiguredOrder) {
+  EXPECT_EQ(joints_.jointNames(), (std::vector<std::string>{"eca_joint2", "eca_joint1"}));
+  runUntilOk();
+  joints_.commandVelocity(Eigen::Vector2d(0.1, 0.2));
+  for (int i = 0; i < 10; ++i) {
+    tick();
+  }
+  EXPECT_EQ(drives_[0].target, 1000);  // node 1 drives eca_joint2: 0.1 rad/s * 10000
+  EXPECT_EQ(drives_[1].target, 4000);  // node 2 drives eca_joint1: 0.2 rad/s * 20000
+  EXPECT_NEAR(joints_.feedback().velocity[0], 0.1, 1e-9);
+  EXPECT_NEAR(joints_.feedback().velocity[1], 0.2, 1e-9);
 }
 
 TEST(Cia402Config, RejectsBadSections) {

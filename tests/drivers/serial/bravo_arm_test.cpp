@@ -7,6 +7,8 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -249,6 +251,56 @@ TEST_F(BravoArmTest, TickAndCommandsAllocateNothing) {
   arm_.update(now + 1.0);  // the fault path too
   arm_.stop();
   EXPECT_EQ(allocations.count(), 0U);
+}
+
+// The joints listed out of the arm's order: jointNames(), feedback and
+// commands all follow the configuration's order, each column belonging to
+// the BPL device its entry names (the device bridge maps them onto the Model
+// by name).
+TEST(BravoArmOrder, NamesFeedbackAndCommandsFollowTheConfiguredOrder) {
+  const std::string yaml = R"(
+transport: {type: udp, address: 127.0.0.1, port: 6789}
+watchdog_timeout: 0.1
+joints:
+  - {name: bravo_joint6, device_id: 0x02}
+  - {name: bravo_joint1, device_id: 0x07}
+  - {name: bravo_joint4, device_id: 0x04}
+  - {name: bravo_joint2, device_id: 0x06}
+  - {name: bravo_joint5, device_id: 0x03}
+  - {name: bravo_joint3, device_id: 0x05}
+ft_sensor: {device_id: 0x0D}
+)";
+  const std::uint8_t ids[6] = {0x02, 0x07, 0x04, 0x06, 0x03, 0x05};
+  testing::MemoryPipe pipe;
+  auto link = std::make_shared<bpl::Link>(std::make_unique<testing::MemoryTransport>(pipe));
+  BravoArm arm(testing::bravoConfig(yaml), link);
+  EXPECT_EQ(arm.jointNames(),
+            (std::vector<std::string>{"bravo_joint6", "bravo_joint1", "bravo_joint4",
+                                      "bravo_joint2", "bravo_joint5", "bravo_joint3"}));
+  arm.start(0.0);
+  // Each device reports a velocity of its own: 0.01 rad/s times its ID.
+  for (std::uint8_t id : ids) {
+    pipe.push(bplFloats(id, bpl::kPosition, {1.0F}));
+    pipe.push(bplFloats(id, bpl::kVelocity, {0.01F * id}));
+    pipe.push(bplPacket(id, bpl::kMode, {bpl::kModeVelocity}));
+  }
+  arm.update(0.01);
+  ASSERT_EQ(arm.health().state, DeviceState::kOk) << arm.health().reason;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(arm.feedback().velocity[i], 0.01 * ids[i], 1e-6) << arm.jointNames()[i];
+  }
+  pipe.outbound.clear();
+  Eigen::VectorXd command(6);
+  command << 0.01, 0.02, 0.03, 0.04, 0.05, 0.06;
+  arm.commandVelocity(command);
+  arm.update(0.02);
+  const auto packets = decodeAll(pipe.outbound);
+  for (int i = 0; i < 6; ++i) {
+    const auto v = select(packets, ids[i], bpl::kVelocity);
+    ASSERT_EQ(v.size(), 1U) << arm.jointNames()[i];
+    EXPECT_FLOAT_EQ(bpl::readFloat(v[0].data.data()), static_cast<float>(command[i]))
+        << arm.jointNames()[i];
+  }
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ void expectError(const std::string& yaml, const std::string& fragment) {
 TEST(BravoConfig, ReadsJointsWithLimitsFromTheModel) {
   const BravoConfig config = testing::bravoConfig();
   ASSERT_EQ(config.joints.size(), 6U);
-  EXPECT_EQ(config.joints[0].device_id, 0x07);
+  EXPECT_EQ(config.joints[0].id, 0x07);
   EXPECT_EQ(config.joints[2].direction, -1.0);
   EXPECT_EQ(config.joints[5].offset, 0.5);
   EXPECT_DOUBLE_EQ(config.joints[4].lower, -3.141592653589793);  // girona1000.urdf bravo_joint5

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -73,6 +75,35 @@ TEST(Simulator, DevicesStartAndTurnOkWithTheirFirstFeedback) {
   const Scenario s = quietScenario();
   EXPECT_DOUBLE_EQ(sim.bravoArm().feedback().position[1], s.initial_q[5]);
   EXPECT_TRUE(sim.navigation().sample().position.isApprox(s.initial_pose.translation(), 1e-12));
+}
+
+// Each simulated JointDevice names its columns after the Model's joints, in
+// the order of the Model's arm: the device bridge maps feedback and commands
+// by these names. The scenario's initial joint positions (read by joint name)
+// must appear under the matching names.
+TEST(Simulator, JointDevicesNameTheirColumnsAfterTheModelsJoints) {
+  Simulator sim(model(), defaultPlant(), quietScenario());
+  startAll(sim);
+  updateAll(sim);
+  EXPECT_EQ(sim.ecaArm().jointNames(),
+            (std::vector<std::string>{"eca_joint1", "eca_joint2", "eca_joint3", "eca_joint4"}));
+  EXPECT_EQ(sim.bravoArm().jointNames(),
+            (std::vector<std::string>{"bravo_joint1", "bravo_joint2", "bravo_joint3",
+                                      "bravo_joint4", "bravo_joint5", "bravo_joint6"}));
+  EXPECT_EQ(sim.piston().jointNames(), std::vector<std::string>{"eca_piston"});
+  const Scenario scenario = quietScenario();
+  for (JointDevice* device : {&sim.ecaArm(), &sim.bravoArm(), &sim.piston()}) {
+    const std::vector<std::string>& names = device->jointNames();
+    ASSERT_EQ(static_cast<std::size_t>(device->feedback().position.size()), names.size());
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const int joint = model().findJoint(names[i]);
+      ASSERT_GE(joint, 0) << names[i];
+      const int q = model().joints[static_cast<std::size_t>(joint)].q_index;
+      EXPECT_DOUBLE_EQ(device->feedback().position[static_cast<Eigen::Index>(i)],
+                       scenario.initial_q[q])
+          << device->name() << " " << names[i];
+    }
+  }
 }
 
 // Lock-step: a command takes effect from the update after it is given.
