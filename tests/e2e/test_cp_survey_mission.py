@@ -170,6 +170,19 @@ def test_without_feedforward_the_magnet_detaches_while_probing_and_the_recovery_
     assert default_run[1]["detachments"] == 0
 
 
+def test_a_magnet_that_does_not_hold_fails_the_attachment_test_while_docking(tmp_path):
+    # 1 N of holding force: the magnet touches, but the attachment test's
+    # backwards push (task 4's feed-forward) pulls the vehicle off. The
+    # mission must stop at docking, before the Bravo ever presses.
+    result, summary, _ = run_mission(tmp_path, "--quiet", "--set", "scenario.magnet.holding_force=1",
+                                     check_code=1)
+    assert summary["outcome"] == "failed"
+    assert "TestAttachment" in summary["abort_cause"], result.stdout
+    assert "dock" in summary["abort_cause"]
+    assert "probe" not in [p["name"] for p in summary["phases"]]
+    assert summary["probe_points"] == []
+
+
 def test_a_killed_mission_leaves_a_readable_log(tmp_path):
     log = tmp_path / "killed.lcmlog"
     process = subprocess.Popen([MISSION, "--sim", "--quiet", "--log", str(log), "--realtime"],
