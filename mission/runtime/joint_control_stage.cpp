@@ -69,8 +69,13 @@ void JointControlStage::start(const SensedState& sensed, double now) {
   if (!result) {
     throw std::runtime_error("starting the controllers: " + result.error);
   }
-  if (!piston_->setSetpoint(sensed.q[piston_q_])) {
-    throw std::runtime_error("the piston's measured position is outside its range");
+  // Hold the piston where it is: its measurement, with the sensor's noise,
+  // may lie a hair outside the stroke, which the controller refuses.
+  const Joint& piston = pistonJoint();
+  const double hold = std::clamp(sensed.q[piston_q_], piston.lower, piston.upper);
+  if (!piston_->setSetpoint(hold)) {
+    throw std::runtime_error("the piston's measured position " +
+                             std::to_string(sensed.q[piston_q_]) + " m is not finite");
   }
 }
 

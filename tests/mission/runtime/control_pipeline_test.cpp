@@ -138,6 +138,19 @@ TEST_F(Pipeline, TheTickAllocatesNothingOnAnyMissionPath) {
   EXPECT_EQ(pipeline.state().status, TickStatus::kOk);
 }
 
+// A retracted piston's measurement, with its sensor noise, can read a
+// hair below the stroke: the runtime still starts and holds it at the end
+// of the stroke.
+TEST(PipelineStart, APistonMeasuredJustOutsideItsStrokeIsHeldAtItsEnd) {
+  testing::ScriptedVehicle vehicle;
+  vehicle.piston.feedback_.position[0] = -1e-4;
+  ControlPipeline pipeline{girona(), vehicle.devices()};
+  ASSERT_NO_THROW(pipeline.start(0.0));
+  pipeline.tick(0.01);
+  EXPECT_EQ(pipeline.state().status, TickStatus::kOk);
+  EXPECT_DOUBLE_EQ(vehicle.piston.position[0], pipeline.jointControl().pistonJoint().lower);
+}
+
 TEST_F(Pipeline, PistonPositionCommandsReachThePistonDevice) {
   JointControlStage& joints = pipeline.jointControl();
   ASSERT_TRUE(joints.commandPiston(joints.pistonJoint().upper));
