@@ -9,12 +9,13 @@ include(GoogleTest)
 # binary and registers its tests with ctest (discovered when ctest runs, so
 # cross builds can discover through the emulator). Every binary links the
 # allocation counter (tests/support/allocation_counter.hpp), through
-# uvms_test_support, or alone with BARE.
+# uvms_test_support, or alone (with gmock) with BARE: the tests of the parts
+# that must not link uvms::core (the behaviour-tree interpreter, the nodes).
 function(uvms_gtest name)
   cmake_parse_arguments(ARG "BARE" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   if(ARG_BARE)
-    target_link_libraries(${name} PRIVATE uvms_allocation_counter)
+    target_link_libraries(${name} PRIVATE uvms_allocation_counter GTest::gmock)
   else()
     target_link_libraries(${name} PRIVATE uvms_test_support)
   endif()

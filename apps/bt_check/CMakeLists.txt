@@ -1,1 +1,1 @@
-uvms_executable(bt_check SOURCES main.cpp DEPS uvms::mission_nodes uvms::bt uvms_app_common)
+uvms_executable(bt_check SOURCES main.cpp DEPS uvms::mission_nodes uvms::bt uvms_app_cli)

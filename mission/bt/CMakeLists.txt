@@ -24,4 +24,4 @@ uvms_library(uvms_bt ALIAS bt
     tree.cpp
     tree_context.cpp
     types.cpp
-  DEPS uvms::core yaml-cpp)
+  DEPS uvms::config yaml-cpp)

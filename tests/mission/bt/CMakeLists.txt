@@ -1,10 +1,10 @@
-uvms_gtest(bt_semantics_test SOURCES semantics_test.cpp DEPS uvms::bt)
-uvms_gtest(bt_loader_test SOURCES loader_test.cpp DEPS uvms::bt)
-uvms_gtest(bt_analysis_test SOURCES analysis_test.cpp DEPS uvms::bt)
-uvms_gtest(bt_runtime_test SOURCES runtime_test.cpp DEPS uvms::bt)
-uvms_gtest(bt_property_test SOURCES property_test.cpp DEPS uvms::bt)
-uvms_gtest(bt_replay_test SOURCES replay_test.cpp DEPS uvms::bt)
-uvms_gtest(bt_allocation_test SOURCES allocation_test.cpp DEPS uvms::bt)
+uvms_gtest(bt_semantics_test BARE SOURCES semantics_test.cpp DEPS uvms::bt)
+uvms_gtest(bt_loader_test BARE SOURCES loader_test.cpp DEPS uvms::bt)
+uvms_gtest(bt_analysis_test BARE SOURCES analysis_test.cpp DEPS uvms::bt)
+uvms_gtest(bt_runtime_test BARE SOURCES runtime_test.cpp DEPS uvms::bt)
+uvms_gtest(bt_property_test BARE SOURCES property_test.cpp DEPS uvms::bt)
+uvms_gtest(bt_replay_test BARE SOURCES replay_test.cpp DEPS uvms::bt)
+uvms_gtest(bt_allocation_test BARE SOURCES allocation_test.cpp DEPS uvms::bt)
 
 # The tools as mission engineers call them (exact traces, exit codes, replay).
 uvms_pytest(bt_tools FILE test_bt_tools.py
@@ -24,4 +24,4 @@ set_tests_properties(bt_check_bad PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "3 error\\(s\\), 1 warning\\(s\\)")
 
 # Replay on the mission trees needs the mission's node types (issue 9).
-uvms_gtest(bt_mission_replay_test SOURCES mission_replay_test.cpp DEPS uvms::bt uvms::mission_nodes)
+uvms_gtest(bt_mission_replay_test BARE SOURCES mission_replay_test.cpp DEPS uvms::bt uvms::mission_nodes)

@@ -1,4 +1,4 @@
-uvms_gtest(mission_trees_test SOURCES mission_trees_test.cpp DEPS uvms::mission_nodes)
+uvms_gtest(mission_trees_test BARE SOURCES mission_trees_test.cpp DEPS uvms::mission_nodes)
 target_include_directories(mission_trees_test PRIVATE ${PROJECT_SOURCE_DIR})
 
 # bt_check, as CI runs it, on every mission tree file.
