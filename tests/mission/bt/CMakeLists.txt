@@ -15,7 +15,10 @@ set_tests_properties(bt_run_demo PROPERTIES LABELS unit
 # bt_check --dot rendered by Graphviz, the SVG checked (interop: dot is the peer).
 uvms_pytest(bt_dot FILE test_bt_dot.py ARGS --bt-check $<TARGET_FILE:bt_check>)
 # docs/nodes.md is generated from the registrations; stale means failed.
+# In a cross build bt_check runs through the emulator (a list, passed
+# joined by '|').
 add_test(NAME bt_node_reference_doc COMMAND ${CMAKE_COMMAND}
+  "-DEMULATOR=$<JOIN:${CMAKE_CROSSCOMPILING_EMULATOR},|>"
   -DBT_CHECK=$<TARGET_FILE:bt_check> -DDOC=${PROJECT_SOURCE_DIR}/docs/nodes.md
   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_node_reference.cmake)
 set_tests_properties(bt_node_reference_doc PROPERTIES LABELS unit)

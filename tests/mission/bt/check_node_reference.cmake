@@ -1,7 +1,8 @@
 # ctest bt_node_reference_doc: docs/nodes.md must be exactly what
 # `bt_check --node-reference` generates from the registered node types.
-# Usage: cmake -DBT_CHECK=<bt_check> -DDOC=<docs/nodes.md> -P check_node_reference.cmake
-execute_process(COMMAND ${BT_CHECK} --node-reference
+# Usage: cmake [-DEMULATOR=<emulator|args>] -DBT_CHECK=<bt_check> -DDOC=<docs/nodes.md> -P check_node_reference.cmake
+string(REPLACE "|" ";" emulator "${EMULATOR}")
+execute_process(COMMAND ${emulator} ${BT_CHECK} --node-reference
   OUTPUT_VARIABLE generated RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "bt_check --node-reference failed (${status})")
