@@ -1,9 +1,9 @@
 #include "mission/runtime/control_pipeline.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "libuvms/kinematics/forward_kinematics.hpp"
+#include "libuvms/tp/heading_task.hpp"
 
 namespace uvms::mission {
 
@@ -47,11 +47,10 @@ void ControlPipeline::start(double now) {
   const TaskRoles& roles = task_priority_.roles();
   // Hold station: the vehicle position and heading tasks start at the pose
   // the vehicle has.
-  const Eigen::Matrix3d& attitude = state_.sensed.vehicle_pose.linear();
-  const double heading = std::atan2(attitude(1, 0), attitude(0, 0));
   if (solver.setSetpoint(roles.vehicle_position, state_.sensed.vehicle_pose) !=
           CommandResult::kOk ||
-      solver.setSetpoint(roles.vehicle_heading, heading) != CommandResult::kOk) {
+      solver.setSetpoint(roles.vehicle_heading, heading(state_.sensed.vehicle_pose.linear())) !=
+          CommandResult::kOk) {
     throw std::runtime_error("cannot hold the start pose: the station-keeping tasks refused it");
   }
   solver.completeTransitions();

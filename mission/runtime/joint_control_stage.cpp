@@ -87,12 +87,10 @@ void JointControlStage::update(const JointControlInput& in, ActuatorCommands& ou
                        sensed.qdot[q], sensed.effort[q]);
   }
   for (const ArmControl& arm : arms_) {
-    // A stopped velocity controller refuses the command: the arm is then
-    // under its trajectory controller, and zeta's columns are not used.
-    if (controllers_.isRunning(arm.velocity->name())) {
-      const bool accepted = arm.velocity->setCommandFromZeta(*in.zeta);
-      UVMS_ASSERT(accepted);
-    }
+    // A stopped controller keeps the command without sending it (only the
+    // running ones update): the arm is then under its trajectory controller.
+    const bool accepted = arm.velocity->setCommandFromZeta(*in.zeta);
+    UVMS_ASSERT(accepted);
   }
   controllers_.update(in.now, in.dt);
   for (int q = 0; q < model_.nq; ++q) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "libuvms/tp/heading_task.hpp"
 #include "libuvms/tp/vehicle_velocity_task.hpp"
 
 namespace uvms::mission {
@@ -56,10 +57,8 @@ CommandOutcome VehicleRuntime::setTaskTarget(TaskId task, const Eigen::Isometry3
   TaskPriorityStage& tp = pipeline_.taskPriority();
   if (tp.hierarchy().task(solverTask(task)).type() == TaskType::kHeading) {
     // A heading task takes the yaw of the target's orientation (NED, about z).
-    const Eigen::Matrix3d& rotation = target.linear();
-    return fromTaskResult(
-        tp.solver().setSetpoint(solverTask(task), std::atan2(rotation(1, 0), rotation(0, 0))),
-        tp.hierarchy(), solverTask(task));
+    return fromTaskResult(tp.solver().setSetpoint(solverTask(task), heading(target.linear())),
+                          tp.hierarchy(), solverTask(task));
   }
   return fromTaskResult(tp.solver().setSetpoint(solverTask(task), target), tp.hierarchy(),
                         solverTask(task));
