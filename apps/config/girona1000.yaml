@@ -15,10 +15,16 @@ files:
   vehicle_controller: girona1000_vehicle_controller.yaml
   camera: camera.yaml              # the localizer's calibration of the forward camera
   localization: localization.yaml
+  navigation: navigation.yaml      # the navigation filter and its sensors
 
 rates:
   control: 100.0   # [Hz] DESIGN.md section 4
   tree: 10.0       # [Hz]
+
+# [s] ESTIMATE: nothing moves until every device is ok and the navigation is
+# valid; the filter needs an attitude, a depth (5 Hz) and a DVL (8 Hz) sample,
+# a serial device a few heartbeats. Beyond this the start is refused.
+startup_timeout: 30.0
 
 # Which task, controller and joint plays which part in the runtime (names
 # of the files above; each is checked when the runtime is built).

@@ -22,19 +22,36 @@ filter:
     # ESTIMATE: gyro bias instability of a navigation-grade (FOG) INS,
     # ~0.05 deg/h, as a random walk 1e-5 rad/s/sqrt(s) over a dive.
     gyro_bias_walk: 1.0e-5
-    # ESTIMATE: the filter has no accelerometer bias state; 1e-3 m/s/sqrt(s)
-    # covers a 1 mg bias over the DVL's 0.125 s period with margin.
+    # ESTIMATE: an accelerometer bias that wanders by ~0.1 mg (1e-3 m/s^2)
+    # over a few hours of dive: 1e-3 / sqrt(1e4 s).
+    accel_bias_walk: 1.0e-5
+    # ESTIMATE: accelerations the strapdown model misses (vibration,
+    # sculling, the lever-arm correction's finite differences): small next
+    # to the DVL's 0.01 m/s per 0.125 s.
     velocity_walk: 1.0e-3
   initial_stddev:
     position: 1.0     # ESTIMATE: start at the origin of the dive's frame
+    # ESTIMATE: the starting depth is unknown until the first pressure
+    # sample; 100 m lets any plausible one through the depth gate.
+    depth: 100.0
     velocity: 0.2     # ESTIMATE: a vehicle holding station at start
     attitude: 0.05    # ESTIMATE: replaced by the first AHRS sample at once
     gyro_bias: 1.0e-3 # ESTIMATE: 0.06 deg/s turn-on bias
+    accel_bias: 0.01  # ESTIMATE: 1 mg turn-on bias, a tactical-grade accelerometer
   attitude:
     mount: {xyz: [0.249, 0.377, -0.284], rpy: [3.14159, 0.0, 3.14159]}  # the INS
     timeout: 0.2          # ESTIMATE: 20 INS periods
     gate: 16.27           # chi-square 3 dof, p = 0.999 (NIST/SEMATECH e-Handbook 1.3.6.7.4)
-    roll_pitch_stddev: 0.0035  # ESTIMATE: 0.2 deg
+    # ESTIMATE, by design: an INS's roll and pitch output is mostly slow
+    # error from its own filter (correlated over about a minute). Fused at
+    # 100 Hz as white noise at its 0.2 deg accuracy it would be believed
+    # about sqrt(100 Hz x 60 s) = 77 times too much, and the filter would
+    # put g x that tilt error into its velocity: with 0.0035 rad here the
+    # simulated docked vehicle's velocity loop pushed on its magnet at
+    # 1 cm/s of phantom velocity until it tipped off (docs/navigation.md).
+    # 0.05 rad leaves the tilt to gravity and the DVL, which observe it
+    # within seconds; the attitude output only bounds it.
+    roll_pitch_stddev: 0.05
     heading_stddev: 0.0175     # ESTIMATE: 1 deg
   heading:
     mount: {xyz: [0.249, 0.377, -0.284], rpy: [3.14159, 0.0, 3.14159]}
@@ -65,6 +82,16 @@ filter:
     gate: 16.27           # chi-square 3 dof, p = 0.999 (USBL); GPS fuses 2 dof
   # ESTIMATE: beyond 2 m one-sigma the docking approach cannot find the float.
   max_position_stddev: 2.0
+
+# The navigation device (drivers/nav/filtered_navigation.hpp): the mission
+# starts only once the filter is valid and these sources have delivered an
+# accepted sample: the attitude (the filter's initialization), the depth (the
+# vehicle holds the depth it starts at) and the DVL (velocity aiding).
+device:
+  require: [attitude, depth, dvl]
+  # [s] ESTIMATE: ten INS periods ([SCN] ins rate="100.0") without an IMU
+  # sample put the navigation in fault.
+  imu_timeout: 0.1
 
 # How each sensor reaches the host (drivers/nav, nav_sensor_config.hpp).
 # Device paths, rates and latencies: ESTIMATE until read off the vehicle's

@@ -37,6 +37,10 @@ uvms_lcm::vehicle_state_t toLcm(const VehicleStateSample& s) {
   copyArray(s.position, m.position);
   copyArray(s.orientation, m.orientation);
   copyArray(s.velocity, m.velocity);
+  m.position_stddev = s.position_stddev;
+  m.heading_stddev = s.heading_stddev;
+  m.missing_aiding = s.missing_aiding;
+  m.anchored = s.anchored;
   return m;
 }
 

@@ -49,6 +49,10 @@ struct VehicleStateSample {
   TelemetryVec3 position{};
   TelemetryQuat orientation = kTelemetryIdentity;
   TelemetryVec6 velocity{};
+  double position_stddev = 0.0;  ///< [m] horizontal one-sigma of the navigation
+  double heading_stddev = 0.0;   ///< [rad]
+  int missing_aiding = 0;        ///< bit i: navigation aiding source i missing
+  bool anchored = false;         ///< the kinematics use the anchored pose
 };
 
 /// Measured joints of both arms and the piston, in the order they are added.

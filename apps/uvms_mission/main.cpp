@@ -26,7 +26,9 @@
 #include "apps/uvms_mission/mission_recorder.hpp"
 #include "apps/uvms_mission/mission_summary.hpp"
 #include "apps/uvms_mission/mission_telemetry.hpp"
+#include "apps/uvms_mission/navigation_error_monitor.hpp"
 #include "apps/uvms_mission/sim_loop_driver.hpp"
+#include "drivers/nav/filtered_navigation.hpp"
 #include "drivers/sim/plant_parameters.hpp"
 #include "drivers/sim/scenario.hpp"
 #include "drivers/sim/simulator.hpp"
@@ -239,7 +241,12 @@ int run(int argc, char** argv) {
   devices.joints = {&sim.ecaArm(), &sim.bravoArm(), &sim.piston()};
   devices.thrusters = &sim.thrusters();
   devices.ft = &sim.forceTorque();
-  devices.navigation = &sim.navigation();
+  // The controller's pose is the navigation filter's, over the simulated
+  // sensors: the plant's truth reaches only the monitor and the summary.
+  sim.navigationSensors().setDriverSettings(
+      uvms::drivers::sim::driverSettings(runtime_config.navigation));
+  uvms::drivers::FilteredNavigation navigation(sim.navigationSensors(), runtime_config.navigation);
+  devices.navigation = &navigation;
   uvms::mission::VehicleRuntime runtime(runtime_config, devices, localizer);
   uvms::mission::MissionProgress mission_progress;
 
@@ -282,8 +289,10 @@ int run(int argc, char** argv) {
   uvms::apps::SimLoopDriver driver(sim, timer ? &*timer : nullptr);
   const uvms::apps::ThreadCpuClock cpu_clock;
   uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu_clock, runtime_config.tree_rate,
-                                  options.max_time);
+                                  options.max_time, runtime_config.startup_timeout);
   loop.addObserver(recorder);
+  uvms::apps::NavigationErrorMonitor navigation_errors(runtime, sim.plant());
+  loop.addObserver(navigation_errors);
 
   const double wall_start = wall.now();
   const uvms::mission::LoopResult result = loop.run();
@@ -317,6 +326,7 @@ int run(int argc, char** argv) {
   summary.surfaced = summary.final_depth <= kSurfacedDepth;
   summary.scenario = scenario_path;
   summary.seed = static_cast<long long>(scenario.seed);
+  summary.navigation = navigation_errors.record();
   summary.tick_cpu_median = result.tick_cpu.median;
   summary.tick_cpu_p99 = result.tick_cpu.p99;
   summary.tick_cpu_max = result.tick_cpu.max;

@@ -70,6 +70,18 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
   json.key("p99").value(s.tick_cpu_p99);
   json.key("max").value(s.tick_cpu_max);
   json.endObject();
+  const NavigationErrorRecord& nav = s.navigation;
+  json.key("navigation").beginObject();
+  json.key("samples").value(static_cast<double>(nav.samples));
+  json.key("initial_position_error").value(nav.initial_position);
+  json.key("position_error_rms").value(nav.position_rms);
+  json.key("position_error_max").value(nav.position_max);
+  json.key("final_drift").value(nav.final_drift);
+  json.key("heading_error_rms").value(nav.heading_rms);
+  json.key("heading_error_max").value(nav.heading_max);
+  json.key("velocity_error_rms").value(nav.velocity_rms);
+  json.key("max_position_stddev").value(nav.max_position_stddev);
+  json.endObject();
   json.key("overruns").value(static_cast<double>(s.overruns));
   json.key("worst_lateness").value(s.worst_lateness);
   json.key("log_path").value(s.log_path);
@@ -115,6 +127,15 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
   }
   out << "mission time " << s.mission_time << " s (" << s.wall_time << " s real), final depth "
       << std::setprecision(2) << s.final_depth << " m" << (s.surfaced ? " (surfaced)" : "") << '\n';
+  if (s.navigation.samples > 0) {
+    const NavigationErrorRecord& nav = s.navigation;
+    constexpr double kDegrees = 57.29577951308232;
+    out << std::setprecision(3) << "navigation error: position drift rms " << nav.position_rms
+        << " m, max " << nav.position_max << " m, final " << nav.final_drift << " m (frame offset "
+        << nav.initial_position << " m); heading rms " << std::setprecision(2)
+        << nav.heading_rms * kDegrees << " deg, max " << nav.heading_max * kDegrees
+        << " deg; velocity rms " << std::setprecision(4) << nav.velocity_rms << " m/s\n";
+  }
   out << std::setprecision(1) << "control tick CPU time: median " << s.tick_cpu_median * 1e6
       << " us, p99 " << s.tick_cpu_p99 * 1e6 << " us, max " << s.tick_cpu_max * 1e6 << " us\n";
   if (s.overruns > 0 || s.worst_lateness > 0.0) {

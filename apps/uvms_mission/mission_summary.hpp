@@ -47,6 +47,21 @@ struct MagnetRecord {
   double moment = 0.0;   ///< [N m]
 };
 
+/// The navigation estimate against the simulator's truth (on the vehicle:
+/// not measured, samples = 0).
+struct NavigationErrorRecord {
+  long samples = 0;               ///< control ticks compared
+  double initial_position = 0.0;  ///< [m] |p_estimate - p_true| at the first tick
+  /// [m] of |e(t) - e(first tick)|, e = p_estimate - p_true: the drift
+  double position_rms = 0.0;
+  double position_max = 0.0;         ///< [m]
+  double final_drift = 0.0;          ///< [m] |error at the end - error at the start|
+  double heading_rms = 0.0;          ///< [rad]
+  double heading_max = 0.0;          ///< [rad]
+  double velocity_rms = 0.0;         ///< [m/s] body linear velocity
+  double max_position_stddev = 0.0;  ///< [m] the filter's own horizontal one-sigma, largest
+};
+
 /// Everything the summary reports.
 struct MissionSummary {
   std::string outcome = "failed";  ///< "succeeded" or "failed"
@@ -70,6 +85,7 @@ struct MissionSummary {
   double tick_cpu_median = 0.0;
   double tick_cpu_p99 = 0.0;
   double tick_cpu_max = 0.0;
+  NavigationErrorRecord navigation;
   long overruns = 0;            ///< control-period overruns (vehicle clock)
   double worst_lateness = 0.0;  ///< [s]
   std::string scenario;

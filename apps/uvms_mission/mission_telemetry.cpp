@@ -44,6 +44,10 @@ void MissionTelemetry::publishTick(double now) noexcept {
   vehicle.position = positionOf(sensed.vehicle_pose);
   vehicle.orientation = quaternionOf(sensed.vehicle_pose);
   vehicle.velocity = toTelemetry(sensed.vehicle_velocity);
+  vehicle.position_stddev = sensed.navigation.position_stddev;
+  vehicle.heading_stddev = sensed.navigation.heading_stddev;
+  vehicle.missing_aiding = static_cast<int>(sensed.navigation.missing_aiding);
+  vehicle.anchored = state.anchored;
   send(now, vehicle);
 
   joints_.count = 0;

@@ -1,7 +1,8 @@
 #pragma once
 
-// The vehicle's navigation filter output (on the Girona1000, the cola2
-// navigator fusing INS, DVL, pressure and USBL/GPS).
+// The vehicle's navigation output: on uvms, FilteredNavigation
+// (drivers/nav/filtered_navigation.hpp) fusing INS, DVL, pressure and GPS as
+// the Girona1000's cola2 navigator does.
 
 #include <Eigen/Geometry>
 
@@ -16,6 +17,13 @@ struct NavigationSample {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body to NED
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();        ///< [m/s] body frame
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       ///< [rad/s] body frame
+  /// How far the pose may be trusted, from the filter's covariance: one-sigma
+  /// of the horizontal position [m] and of the heading [rad] (0: unknown).
+  double position_stddev = 0.0;
+  double heading_stddev = 0.0;
+  /// Bit i set: aiding source navigation::Aiding(i) (attitude, heading, dvl,
+  /// depth, position) has delivered no accepted sample within its timeout.
+  unsigned missing_aiding = 0;
 };
 
 /// A source of vehicle pose and velocity.

@@ -11,4 +11,5 @@ uvms_library(uvms_nav ALIAS nav
     dvl_driver.cpp
     nmea_nav_driver.cpp
     ins_nmea_driver.cpp
+    filtered_navigation.cpp
   DEPS uvms::core uvms::transports)

@@ -1,6 +1,7 @@
 # uvms::sim — the simulated vehicle, arms, magnet and sensors behind the
 # device interfaces, with the marker renderer of its camera. It links no
-# real driver: only the camera model of uvms::vision.
+# real driver: only the camera model of uvms::vision and, for the seam its
+# navigation sensors implement, uvms::nav.
 uvms_library(uvms_sim ALIAS sim
   SOURCES
     cylinder_surface.cpp
@@ -14,9 +15,10 @@ uvms_library(uvms_sim ALIAS sim
     scenario.cpp
     sim_camera.cpp
     sim_joint_device.cpp
+    sim_navigation_sensors.cpp
     sim_sensor_devices.cpp
     simulator.cpp
     thruster_model.cpp
     vehicle_dynamics.cpp
-  DEPS uvms::vision uvms::core ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils
+  DEPS uvms::nav uvms::vision uvms::core ${OpenCV_LIBS} apriltag::apriltag apriltag::apriltag-utils
     Threads::Threads)

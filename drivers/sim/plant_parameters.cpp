@@ -40,6 +40,38 @@ ServoGroupParameters readServoGroup(const ConfigNode& node) {
   return group;
 }
 
+SensorTiming readSensorTiming(const ConfigNode& node) {
+  return {node.getInRange("rate", 0.01, 10000.0), node.getInRange("latency", 0.0, 5.0)};
+}
+
+NavigationSensorParameters readNavigationSensors(const ConfigNode& node) {
+  node.expectOnly({"ins", "dvl", "pressure", "gps"});
+  NavigationSensorParameters p;
+  const ConfigNode ins = node["ins"];
+  ins.expectOnly({"mount", "rate", "latency"});
+  p.imu_mount = navigation::parseSensorMount(ins["mount"]);
+  p.imu = readSensorTiming(ins);
+  const ConfigNode dvl = node["dvl"];
+  dvl.expectOnly({"mount", "rate", "latency", "altitude_min", "altitude_max"});
+  p.dvl_mount = navigation::parseSensorMount(dvl["mount"]);
+  p.dvl = readSensorTiming(dvl);
+  p.dvl_altitude_min = dvl.getInRange("altitude_min", 0.0, 1e3);
+  p.dvl_altitude_max = dvl.getInRange("altitude_max", 0.0, 1e4);
+  if (p.dvl_altitude_max <= p.dvl_altitude_min) {
+    dvl["altitude_max"].fail("must exceed altitude_min");
+  }
+  const ConfigNode pressure = node["pressure"];
+  pressure.expectOnly({"mount", "rate", "latency"});
+  p.pressure_mount = navigation::parseSensorMount(pressure["mount"]);
+  p.pressure = readSensorTiming(pressure);
+  const ConfigNode gps = node["gps"];
+  gps.expectOnly({"mount", "rate", "latency", "max_antenna_depth"});
+  p.gps_mount = navigation::parseSensorMount(gps["mount"]);
+  p.gps = readSensorTiming(gps);
+  p.gps_max_antenna_depth = gps.getInRange("max_antenna_depth", -10.0, 10.0);
+  return p;
+}
+
 // A file named in `node` (a path relative to the file being read), which
 // must exist: a wrong path is reported where it is written.
 std::string referencedFile(const ConfigNode& node) {
@@ -59,7 +91,7 @@ PlantParameters loadPlantParameters(const std::string& path, const Model& model)
 
 PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model) {
   root.expectOnly({"integration", "vehicle", "thrusters", "arms", "probe_contact", "magnet",
-                   "ft_sensor", "navigation", "camera"});
+                   "ft_sensor", "navigation_sensors", "camera"});
   PlantParameters plant;
 
   const ConfigNode integration = root["integration"];
@@ -136,9 +168,7 @@ PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model) 
   plant.ft_timing = readTiming(ft);
   plant.ft_range = readVector6(ft, "range", 1e-3, 1e6);
 
-  const ConfigNode navigation = root["navigation"];
-  navigation.expectOnly({"feedback_rate", "timeout"});
-  plant.navigation_timing = readTiming(navigation);
+  plant.navigation_sensors = readNavigationSensors(root["navigation_sensors"]);
 
   const ConfigNode camera = root["camera"];
   camera.expectOnly({"config", "rate"});

@@ -13,6 +13,7 @@
 
 #include "drivers/sim/magnet.hpp"
 #include "drivers/sim/mass_properties.hpp"
+#include "drivers/sim/navigation_sensor_parameters.hpp"
 #include "drivers/sim/penalty_contact.hpp"
 #include "drivers/sim/vehicle_dynamics.hpp"
 #include "drivers/vision/camera_model.hpp"
@@ -58,7 +59,7 @@ struct PlantParameters {
 
   DeviceTiming ft_timing;
   Vector6d ft_range = Vector6d::Constant(1e9);  ///< [N, N m] saturation per axis
-  DeviceTiming navigation_timing;
+  NavigationSensorParameters navigation_sensors;
 
   CameraModel camera;         ///< the true camera (intrinsics, distortion, mounting)
   double camera_rate = 10.0;  ///< [Hz]

@@ -10,8 +10,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 constexpr SimDevice kDevices[] = {
-    SimDevice::kEca,         SimDevice::kBravo,      SimDevice::kPiston, SimDevice::kThrusters,
-    SimDevice::kForceTorque, SimDevice::kNavigation, SimDevice::kCamera};
+    SimDevice::kEca,         SimDevice::kBravo, SimDevice::kPiston, SimDevice::kThrusters,
+    SimDevice::kForceTorque, SimDevice::kIns,   SimDevice::kDvl,    SimDevice::kPressure,
+    SimDevice::kGps,         SimDevice::kCamera};
 
 SimDevice readDevice(const ConfigNode& node) {
   const auto name = node.as<std::string>();
@@ -53,15 +54,49 @@ MarkedCylinder readStructure(const ConfigNode& node) {
   return cylinder;
 }
 
+MarkovError readMarkov(const ConfigNode& node) {
+  node.expectOnly({"sigma", "time"});
+  return {node.getInRange("sigma", 0.0, 1.0), node.getInRange("time", 0.1, 1e5)};
+}
+
+NavigationSensorErrors readNavigationErrors(const ConfigNode& node) {
+  node.expectOnly({"imu", "attitude", "dvl", "pressure", "gps"});
+  NavigationSensorErrors e;
+  const ConfigNode imu = node["imu"];
+  imu.expectOnly({"gyro_noise", "gyro_bias", "gyro_bias_walk", "accel_noise", "accel_bias"});
+  e.gyro_noise = imu.getInRange("gyro_noise", 0.0, 1.0);
+  e.gyro_bias = imu.getInRange("gyro_bias", 0.0, 1.0);
+  e.gyro_bias_walk = imu.getInRange("gyro_bias_walk", 0.0, 1.0);
+  e.accel_noise = imu.getInRange("accel_noise", 0.0, 10.0);
+  e.accel_bias = imu.getInRange("accel_bias", 0.0, 10.0);
+  const ConfigNode attitude = node["attitude"];
+  attitude.expectOnly(
+      {"roll_pitch_noise", "roll_pitch_drift", "heading_noise", "heading_bias", "heading_drift"});
+  e.roll_pitch_noise = attitude.getInRange("roll_pitch_noise", 0.0, 1.0);
+  e.roll_pitch_drift = readMarkov(attitude["roll_pitch_drift"]);
+  e.heading_noise = attitude.getInRange("heading_noise", 0.0, 1.0);
+  e.heading_bias = attitude.getInRange("heading_bias", 0.0, 1.0);
+  e.heading_drift = readMarkov(attitude["heading_drift"]);
+  const ConfigNode dvl = node["dvl"];
+  dvl.expectOnly({"velocity_noise", "scale_factor", "misalignment", "altitude_noise"});
+  e.dvl_velocity_noise = dvl.getInRange("velocity_noise", 0.0, 1.0);
+  e.dvl_scale_factor = dvl.getInRange("scale_factor", 0.0, 0.5);
+  e.dvl_misalignment = dvl.getInRange("misalignment", 0.0, 0.5);
+  e.dvl_altitude_noise = dvl.getInRange("altitude_noise", 0.0, 10.0);
+  const ConfigNode pressure = node["pressure"];
+  pressure.expectOnly({"depth_noise", "depth_bias"});
+  e.depth_noise = pressure.getInRange("depth_noise", 0.0, 10.0);
+  e.depth_bias = pressure.getInRange("depth_bias", 0.0, 10.0);
+  const ConfigNode gps = node["gps"];
+  gps.expectOnly({"position_noise"});
+  e.gps_noise = gps.getInRange("position_noise", 0.0, 100.0);
+  return e;
+}
+
 NoiseLevels readNoise(const ConfigNode& node) {
   node.expectOnly({"navigation", "ft_sensor", "joints"});
   NoiseLevels noise;
-  const ConfigNode nav = node["navigation"];
-  nav.expectOnly({"position", "orientation", "linear_velocity", "angular_velocity"});
-  noise.navigation_position = nav.getInRange("position", 0.0, 100.0);
-  noise.navigation_orientation = nav.getInRange("orientation", 0.0, 1.0);
-  noise.navigation_linear_velocity = nav.getInRange("linear_velocity", 0.0, 10.0);
-  noise.navigation_angular_velocity = nav.getInRange("angular_velocity", 0.0, 10.0);
+  noise.navigation = readNavigationErrors(node["navigation"]);
   const ConfigNode ft = node["ft_sensor"];
   ft.expectOnly({"force", "torque", "bias"});
   noise.ft_force = ft.getInRange("force", 0.0, 1e3);
@@ -128,19 +163,13 @@ Fault readFault(const ConfigNode& node, const PlantParameters& plant) {
     for (int i = 0; i < 6; ++i) {
       fault.wrench[i] = w[static_cast<std::size_t>(i)];
     }
-  } else if (type == "navigation_offset") {
-    node.expectOnly({"type", "start", "duration", "offset"});
-    fault.type = FaultType::kNavigationOffset;
-    const auto o = node.getNumbers("offset", 3);
-    fault.offset << o[0], o[1], o[2];
   } else if (type == "magnet_weakening") {
     node.expectOnly({"type", "start", "duration", "factor"});
     fault.type = FaultType::kMagnetWeakening;
     fault.factor = node.getInRange("factor", 0.0, 1.0);
   } else {
     node["type"].fail("unknown fault type '" + type +
-                      "' (types: dropout, thruster_failure, ft_bias_step, navigation_offset, "
-                      "magnet_weakening)");
+                      "' (types: dropout, thruster_failure, ft_bias_step, magnet_weakening)");
   }
   return fault;
 }
@@ -159,8 +188,14 @@ const char* toString(SimDevice device) noexcept {
       return "thrusters";
     case SimDevice::kForceTorque:
       return "ft_sensor";
-    case SimDevice::kNavigation:
-      return "navigation";
+    case SimDevice::kIns:
+      return "ins";
+    case SimDevice::kDvl:
+      return "dvl";
+    case SimDevice::kPressure:
+      return "pressure";
+    case SimDevice::kGps:
+      return "gps";
     case SimDevice::kCamera:
       return "camera";
   }
@@ -172,8 +207,8 @@ Scenario loadScenario(const std::string& path, const Model& model, const PlantPa
 }
 
 Scenario loadScenario(const ConfigNode& root, const Model& model, const PlantParameters& plant) {
-  root.expectOnly(
-      {"seed", "initial_state", "structure", "current", "noise", "camera", "magnet", "faults"});
+  root.expectOnly({"seed", "initial_state", "structure", "current", "seabed_depth", "noise",
+                   "camera", "magnet", "faults"});
   Scenario scenario;
   const double seed = root.getInRange("seed", 0.0, 9007199254740992.0);
   if (seed != std::floor(seed)) {
@@ -191,6 +226,10 @@ Scenario loadScenario(const ConfigNode& root, const Model& model, const PlantPar
   scenario.current << current[0], current[1], current[2];
   if (scenario.current.norm() > 5.0) {
     root["current"].fail("a current above 5 m/s is not a sea a vehicle works in");
+  }
+  scenario.seabed_depth = root.getInRange("seabed_depth", 0.0, 1.2e4);
+  if (scenario.seabed_depth <= scenario.initial_pose.translation().z()) {
+    root["seabed_depth"].fail("the vehicle starts below the seabed");
   }
   scenario.noise = readNoise(root["noise"]);
   scenario.camera = readCamera(root["camera"]);

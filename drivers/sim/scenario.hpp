@@ -15,24 +15,35 @@
 
 #include "drivers/sim/magnet.hpp"
 #include "drivers/sim/marker_renderer.hpp"
+#include "drivers/sim/navigation_sensor_parameters.hpp"
 #include "drivers/sim/plant_parameters.hpp"
 #include "libuvms/model/model.hpp"
 
 namespace uvms::drivers::sim {
 
 /// The simulated devices, for fault injection.
-enum class SimDevice { kEca, kBravo, kPiston, kThrusters, kForceTorque, kNavigation, kCamera };
+enum class SimDevice {
+  kEca,
+  kBravo,
+  kPiston,
+  kThrusters,
+  kForceTorque,
+  kIns,
+  kDvl,
+  kPressure,
+  kGps,
+  kCamera
+};
 
 /// Name of a device as written in the scenario ("eca", "ft_sensor", ...).
 const char* toString(SimDevice device) noexcept;
 
 /// What goes wrong.
 enum class FaultType {
-  kDropout,           ///< the device's link is lost: no feedback, commands do not arrive
-  kThrusterFailure,   ///< a thruster produces only `efficiency` of its force
-  kForceTorqueBias,   ///< the FT reading jumps by `wrench`
-  kNavigationOffset,  ///< the navigation position jumps by `offset`
-  kMagnetWeakening,   ///< the magnet's holding force and moment scale by `factor`
+  kDropout,          ///< the device's link is lost: no feedback, commands do not arrive
+  kThrusterFailure,  ///< a thruster produces only `efficiency` of its force
+  kForceTorqueBias,  ///< the FT reading jumps by `wrench`
+  kMagnetWeakening,  ///< the magnet's holding force and moment scale by `factor`
 };
 
 /// One injected fault, active for start <= t < end.
@@ -44,20 +55,17 @@ struct Fault {
   int thruster = -1;                                     ///< kThrusterFailure: layout index
   double efficiency = 1.0;                               ///< kThrusterFailure, in [0, 1]
   Eigen::Matrix<double, 6, 1> wrench = Eigen::Matrix<double, 6, 1>::Zero();  ///< kForceTorqueBias
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< kNavigationOffset [m] NED
-  double factor = 1.0;                               ///< kMagnetWeakening, in [0, 1]
+  double factor = 1.0;  ///< kMagnetWeakening, in [0, 1]
 
   bool activeAt(double t) const noexcept { return t >= start && t < end; }
 };
 
-/// Standard deviations of the sensors' white noise, and the FT bias.
+/// The sensors' errors: standard deviations of their white noise, the FT
+/// bias, and the navigation sensors' error models.
 struct NoiseLevels {
-  double navigation_position = 0.0;          ///< [m] per NED axis
-  double navigation_orientation = 0.0;       ///< [rad] per body axis (small rotation)
-  double navigation_linear_velocity = 0.0;   ///< [m/s] per body axis
-  double navigation_angular_velocity = 0.0;  ///< [rad/s] per body axis
-  double ft_force = 0.0;                     ///< [N] per axis
-  double ft_torque = 0.0;                    ///< [N m] per axis
+  NavigationSensorErrors navigation;
+  double ft_force = 0.0;                                                      ///< [N] per axis
+  double ft_torque = 0.0;                                                     ///< [N m] per axis
   Eigen::Matrix<double, 6, 1> ft_bias = Eigen::Matrix<double, 6, 1>::Zero();  ///< [N, N m]
   double joint_position = 0.0;                                                ///< [rad] or [m]
   double joint_velocity = 0.0;                                                ///< [rad/s] or [m/s]
@@ -68,6 +76,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   MarkedCylinder structure;
   Eigen::Vector3d current = Eigen::Vector3d::Zero();  ///< [m/s] NED, constant
+  double seabed_depth = 5.0;                          ///< [m] of a flat seabed (the DVL's bottom)
   NoiseLevels noise;
   RenderOptions camera;  ///< image degradations; the simulator derives its seed from `seed`
   MagnetStrength magnet;

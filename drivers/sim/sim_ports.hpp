@@ -12,7 +12,6 @@
 
 #include "drivers/interfaces/force_torque_device.hpp"
 #include "drivers/interfaces/joint_device.hpp"
-#include "drivers/interfaces/navigation_device.hpp"
 #include "drivers/interfaces/thruster_device.hpp"
 
 namespace uvms::drivers::sim {
@@ -44,12 +43,6 @@ struct WrenchPort {
   Link link;
   WrenchSample measured;
   bool tare_requested = false;
-};
-
-/// The navigation's wire.
-struct NavigationPort {
-  Link link;
-  NavigationSample measured;
 };
 
 }  // namespace uvms::drivers::sim

@@ -56,11 +56,4 @@ void SimForceTorqueDevice::update(double now) noexcept {
   watchdog_.update(now, sample_.stamp);
 }
 
-void SimNavigationDevice::update(double now) noexcept {
-  if (port_.link.up && port_.measured.stamp > sample_.stamp) {
-    sample_ = port_.measured;
-  }
-  watchdog_.update(now, sample_.stamp);
-}
-
 }  // namespace uvms::drivers::sim

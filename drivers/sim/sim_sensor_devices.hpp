@@ -1,10 +1,9 @@
 #pragma once
 
-// The simulated thrusters, wrist FT sensor and navigation, seen through
-// their wires (sim_ports.hpp).
+// The simulated thrusters and wrist FT sensor, seen through their wires
+// (sim_ports.hpp).
 
 #include "drivers/interfaces/force_torque_device.hpp"
-#include "drivers/interfaces/navigation_device.hpp"
 #include "drivers/interfaces/thruster_device.hpp"
 #include "drivers/sim/sim_ports.hpp"
 #include "drivers/sim/sim_watchdog.hpp"
@@ -54,26 +53,6 @@ class SimForceTorqueDevice final : public ForceTorqueDevice {
   SimWatchdog watchdog_;
   WrenchSample sample_;
   bool tare_pending_ = false;
-};
-
-/// NavigationDevice of the simulator.
-class SimNavigationDevice final : public NavigationDevice {
- public:
-  SimNavigationDevice(NavigationPort& port, double timeout) noexcept
-      : port_(port), watchdog_(timeout) {}
-
-  const char* name() const noexcept override { return "navigation"; }
-  void start(double now) override { watchdog_.start(now); }
-  void update(double now) noexcept override;
-  void stop() noexcept override { watchdog_.stop(); }
-  DeviceHealth health() const noexcept override { return watchdog_.health(); }
-
-  const NavigationSample& sample() const noexcept override { return sample_; }
-
- private:
-  NavigationPort& port_;
-  SimWatchdog watchdog_;
-  NavigationSample sample_;
 };
 
 }  // namespace uvms::drivers::sim

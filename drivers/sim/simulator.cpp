@@ -6,8 +6,8 @@
 namespace uvms::drivers::sim {
 namespace {
 
-// Noise stream numbers: fixed per sensor, never reused.
-constexpr std::uint64_t kNavigationStream = 1;
+// Noise stream numbers: fixed per sensor, never reused (1 was the
+// navigation output's; the navigation sensors have theirs).
 constexpr std::uint64_t kForceTorqueStream = 2;
 constexpr std::uint64_t kJointStream = 3;
 
@@ -85,19 +85,17 @@ Simulator::Simulator(const Model& model, const PlantParameters& plant, const Sce
       thruster_device_(static_cast<int>(plant.thrusters.thrusters.size()), thruster_port_,
                        plant.thruster_timing.timeout),
       ft_device_(ft_port_, plant.ft_timing.timeout),
-      navigation_device_(navigation_port_, plant.navigation_timing.timeout),
+      navigation_sensors_(plant.navigation_sensors, scenario.noise.navigation,
+                          scenario.seabed_depth, scenario.seed),
       camera_(
           std::make_unique<SimCamera>(plant.camera, scenario.structure, cameraOptions(scenario))),
-      devices_{&eca_device_,      &bravo_device_, &piston_device_,
-               &thruster_device_, &ft_device_,    &navigation_device_},
+      devices_{&eca_device_, &bravo_device_, &piston_device_, &thruster_device_, &ft_device_},
       eca_sampler_{1.0 / plant.eca.timing.rate, 0.0},
       bravo_sampler_{1.0 / plant.bravo.timing.rate, 0.0},
       piston_sampler_{1.0 / plant.piston.timing.rate, 0.0},
       thruster_sampler_{1.0 / plant.thruster_timing.rate, 0.0},
       ft_sampler_{1.0 / plant.ft_timing.rate, 0.0},
-      navigation_sampler_{1.0 / plant.navigation_timing.rate, 0.0},
       camera_sampler_{1.0 / plant.camera_rate, 0.0},
-      navigation_noise_(scenario.seed, kNavigationStream),
       ft_noise_(scenario.seed, kForceTorqueStream),
       joint_noise_(scenario.seed, kJointStream) {
   sizePort(eca_port_, eca_q_.size());
@@ -122,11 +120,10 @@ Simulator::~Simulator() {
 }
 
 void Simulator::applyFaults(double t) noexcept {
-  bool eca = true, bravo = true, piston = true, thrusters = true, ft = true, nav = true,
-       camera = true;
+  bool eca = true, bravo = true, piston = true, thrusters = true, ft = true, camera = true;
+  navigation_links_.fill(true);
   desired_.thruster_health.setOnes();
   ft_fault_bias_.setZero();
-  navigation_offset_.setZero();
   double magnet_factor = 1.0;
   for (const Fault& fault : scenario_.faults) {
     if (!fault.activeAt(t)) {
@@ -150,8 +147,17 @@ void Simulator::applyFaults(double t) noexcept {
           case SimDevice::kForceTorque:
             ft = false;
             break;
-          case SimDevice::kNavigation:
-            nav = false;
+          case SimDevice::kIns:
+            navigation_links_[static_cast<int>(NavigationSensor::kIns)] = false;
+            break;
+          case SimDevice::kDvl:
+            navigation_links_[static_cast<int>(NavigationSensor::kDvl)] = false;
+            break;
+          case SimDevice::kPressure:
+            navigation_links_[static_cast<int>(NavigationSensor::kPressure)] = false;
+            break;
+          case SimDevice::kGps:
+            navigation_links_[static_cast<int>(NavigationSensor::kGps)] = false;
             break;
           case SimDevice::kCamera:
             camera = false;
@@ -163,9 +169,6 @@ void Simulator::applyFaults(double t) noexcept {
         break;
       case FaultType::kForceTorqueBias:
         ft_fault_bias_ += fault.wrench;
-        break;
-      case FaultType::kNavigationOffset:
-        navigation_offset_ += fault.offset;
         break;
       case FaultType::kMagnetWeakening:
         magnet_factor *= fault.factor;
@@ -186,7 +189,6 @@ void Simulator::applyFaults(double t) noexcept {
   }
   thruster_port_.link.up = thrusters;
   ft_port_.link.up = ft;
-  navigation_port_.link.up = nav;
   camera_link_.up = camera;
   plant_.magnet().setStrengthFactor(magnet_factor);
 }
@@ -295,29 +297,7 @@ void Simulator::sample(double t) noexcept {
     }
     s.stamp = t;
   }
-  if (navigation_sampler_.due(t)) {
-    NavigationSample& s = navigation_port_.measured;
-    for (int i = 0; i < 3; ++i) {
-      s.position[i] = state.position[i] + navigation_offset_[i] +
-                      navigation_noise_.gaussian(noise.navigation_position);
-    }
-    Eigen::Vector3d tilt;
-    for (int i = 0; i < 3; ++i) {
-      tilt[i] = navigation_noise_.gaussian(noise.navigation_orientation);
-    }
-    const double angle = tilt.norm();
-    const Eigen::Quaterniond error =
-        angle > 0.0 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, tilt / angle))
-                    : Eigen::Quaterniond::Identity();
-    s.orientation = (state.orientation * error).normalized();
-    for (int i = 0; i < 3; ++i) {
-      s.linear_velocity[i] =
-          state.twist[i] + navigation_noise_.gaussian(noise.navigation_linear_velocity);
-      s.angular_velocity[i] =
-          state.twist[3 + i] + navigation_noise_.gaussian(noise.navigation_angular_velocity);
-    }
-    s.stamp = t;
-  }
+  navigation_sensors_.measure(t, state, navigation_links_);
   if (camera_sampler_.due(t) && camera_link_.up) {
     camera_->expose(t, plant_.data().oMf[0] * parameters_.camera.body_T_camera);
   }

@@ -25,6 +25,7 @@
 #include "drivers/sim/scenario.hpp"
 #include "drivers/sim/sim_camera.hpp"
 #include "drivers/sim/sim_joint_device.hpp"
+#include "drivers/sim/sim_navigation_sensors.hpp"
 #include "drivers/sim/sim_ports.hpp"
 #include "drivers/sim/sim_sensor_devices.hpp"
 #include "libuvms/common/clock.hpp"
@@ -60,10 +61,13 @@ class Simulator {
   JointDevice& piston() noexcept { return piston_device_; }
   ThrusterDevice& thrusters() noexcept { return thruster_device_; }
   ForceTorqueDevice& forceTorque() noexcept { return ft_device_; }
-  NavigationDevice& navigation() noexcept { return navigation_device_; }
+  /// The INS, DVL, pressure sensor and GPS; the vehicle's navigation filter
+  /// (FilteredNavigation) turns their samples into the controller's pose.
+  SimNavigationSensors& navigationSensors() noexcept { return navigation_sensors_; }
   SimCamera& camera() noexcept { return *camera_; }
-  /// Every Device (all but the camera), for start/update/stop loops.
-  const std::array<Device*, 6>& devices() noexcept { return devices_; }
+  /// Every Device (all but the camera and the navigation sensors), for
+  /// start/update/stop loops.
+  const std::array<Device*, 5>& devices() noexcept { return devices_; }
 
   /// Ground truth, for tests and telemetry; not for the controller.
   const Plant& plant() const noexcept { return plant_; }
@@ -98,22 +102,21 @@ class Simulator {
   JointPort eca_port_, bravo_port_, piston_port_;
   ThrusterPort thruster_port_;
   WrenchPort ft_port_;
-  NavigationPort navigation_port_;
   Link camera_link_;
 
   SimJointDevice eca_device_, bravo_device_, piston_device_;
   SimThrusterDevice thruster_device_;
   SimForceTorqueDevice ft_device_;
-  SimNavigationDevice navigation_device_;
+  SimNavigationSensors navigation_sensors_;
+  std::array<bool, kNavigationSensorCount> navigation_links_{};
   std::unique_ptr<SimCamera> camera_;
-  std::array<Device*, 6> devices_;
+  std::array<Device*, 5> devices_;
 
   Sampler eca_sampler_, bravo_sampler_, piston_sampler_, thruster_sampler_, ft_sampler_,
-      navigation_sampler_, camera_sampler_;
-  NoiseStream navigation_noise_, ft_noise_, joint_noise_;
+      camera_sampler_;
+  NoiseStream ft_noise_, joint_noise_;
 
   Vector6d ft_fault_bias_ = Vector6d::Zero();
-  Eigen::Vector3d navigation_offset_ = Eigen::Vector3d::Zero();
   Vector6d ft_tare_ = Vector6d::Zero();
 
   std::vector<MagnetEvent> magnet_events_;

@@ -14,6 +14,7 @@ constexpr int kP = 0;  // error-state blocks
 constexpr int kV = 3;
 constexpr int kTh = 6;
 constexpr int kBg = 9;
+constexpr int kBa = 12;
 constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) noexcept {
@@ -125,7 +126,7 @@ void NavigationFilter::predict(double dt, const Eigen::Vector3d& rate,
                                const Eigen::Vector3d& force) noexcept {
   const Eigen::Matrix3d r = state_.orientation.toRotationMatrix();
   const Eigen::Vector3d omega = rate - state_.gyro_bias;
-  const Eigen::Vector3d force_ned = r * force;
+  const Eigen::Vector3d force_ned = r * (force - state_.accel_bias);
   const Eigen::Vector3d accel = force_ned + Eigen::Vector3d(0.0, 0.0, config_.gravity);
 
   state_.position += state_.velocity * dt + 0.5 * accel * dt * dt;
@@ -133,27 +134,33 @@ void NavigationFilter::predict(double dt, const Eigen::Vector3d& rate,
   state_.orientation = (state_.orientation * expSo3(omega * dt)).normalized();
 
   // P <- F P F^T with F = I + E, E nonzero only in the blocks dp/dv = I dt,
-  // dp/dtheta = A, dv/dtheta = B, dtheta/dbg = C. Row blocks first (F P),
-  // then column blocks (. F^T); in the order p, v, theta each update reads
-  // blocks not yet updated, so both passes run in place.
+  // dp/dtheta = A, dp/dba = D, dv/dtheta = B, dv/dba = C, dtheta/dbg = C.
+  // Row blocks first (F P), then column blocks (. F^T); in the order p, v,
+  // theta each update reads blocks not yet updated, so both passes run in
+  // place.
   const Eigen::Matrix3d force_skew = skew(force_ned);
   const Eigen::Matrix3d a = -0.5 * dt * dt * force_skew;
   const Eigen::Matrix3d b = -dt * force_skew;
   const Eigen::Matrix3d c = -dt * r;
+  const Eigen::Matrix3d d = 0.5 * dt * c;
   ErrorCovariance& p = covariance_;
-  p.middleRows<3>(kP) += dt * p.middleRows<3>(kV) + a * p.middleRows<3>(kTh);
-  p.middleRows<3>(kV) += b * p.middleRows<3>(kTh);
+  p.middleRows<3>(kP) +=
+      dt * p.middleRows<3>(kV) + a * p.middleRows<3>(kTh) + d * p.middleRows<3>(kBa);
+  p.middleRows<3>(kV) += b * p.middleRows<3>(kTh) + c * p.middleRows<3>(kBa);
   p.middleRows<3>(kTh) += c * p.middleRows<3>(kBg);
-  p.middleCols<3>(kP) += dt * p.middleCols<3>(kV) + p.middleCols<3>(kTh) * a.transpose();
-  p.middleCols<3>(kV) += p.middleCols<3>(kTh) * b.transpose();
+  p.middleCols<3>(kP) += dt * p.middleCols<3>(kV) + p.middleCols<3>(kTh) * a.transpose() +
+                         p.middleCols<3>(kBa) * d.transpose();
+  p.middleCols<3>(kV) +=
+      p.middleCols<3>(kTh) * b.transpose() + p.middleCols<3>(kBa) * c.transpose();
   p.middleCols<3>(kTh) += p.middleCols<3>(kBg) * c.transpose();
 
   // Accelerometer white noise enters velocity and position together; the
-  // gyro's enters attitude; bias and unmodelled acceleration are walks.
+  // gyro's enters attitude; biases and unmodelled acceleration are walks.
   const double qa = config_.accel_noise * config_.accel_noise;
   const double qg = config_.gyro_noise * config_.gyro_noise;
   const double qvw = config_.velocity_walk * config_.velocity_walk;
   const double qb = config_.gyro_bias_walk * config_.gyro_bias_walk;
+  const double qba = config_.accel_bias_walk * config_.accel_bias_walk;
   const double dt2 = dt * dt;
   covariance_.block<3, 3>(kP, kP).diagonal().array() += 0.25 * qa * dt2 * dt2;
   covariance_.block<3, 3>(kP, kV).diagonal().array() += 0.5 * qa * dt2 * dt;
@@ -161,6 +168,7 @@ void NavigationFilter::predict(double dt, const Eigen::Vector3d& rate,
   covariance_.block<3, 3>(kV, kV).diagonal().array() += qa * dt2 + qvw * dt;
   covariance_.block<3, 3>(kTh, kTh).diagonal().array() += qg * dt2;
   covariance_.block<3, 3>(kBg, kBg).diagonal().array() += qb * dt;
+  covariance_.block<3, 3>(kBa, kBa).diagonal().array() += qba * dt;
 }
 
 template <int M>
@@ -186,6 +194,7 @@ bool NavigationFilter::correct(const Eigen::Matrix<double, M, 1>& residual,
   state_.velocity += dx.template segment<3>(kV);
   state_.orientation = (expSo3(dx.template segment<3>(kTh)) * state_.orientation).normalized();
   state_.gyro_bias += dx.template segment<3>(kBg);
+  state_.accel_bias += dx.template segment<3>(kBa);
   return true;
 }
 
@@ -284,9 +293,11 @@ void NavigationFilter::update(const NavigationInput& input, NavigationEstimate& 
         ErrorCovariance p = ErrorCovariance::Zero();
         const auto square = [](double x) { return x * x; };
         p.block<3, 3>(kP, kP).diagonal().setConstant(square(config_.initial_position_stddev));
+        p(kP + 2, kP + 2) = square(config_.initial_depth_stddev);
         p.block<3, 3>(kV, kV).diagonal().setConstant(square(config_.initial_velocity_stddev));
         p.block<3, 3>(kTh, kTh).diagonal().setConstant(square(config_.initial_attitude_stddev));
         p.block<3, 3>(kBg, kBg).diagonal().setConstant(square(config_.initial_gyro_bias_stddev));
+        p.block<3, 3>(kBa, kBa).diagonal().setConstant(square(config_.initial_accel_bias_stddev));
         initialize(input.imu.stamp, start, p);
         slot(0).angular_rate = config_.imu_mount.rotation * input.imu.angular_velocity;
         slot(0).specific_force = config_.imu_mount.rotation * input.imu.specific_force;
@@ -302,7 +313,17 @@ void NavigationFilter::update(const NavigationInput& input, NavigationEstimate& 
   } else {
     const double dt = input.imu.stamp - slot(size_ - 1).stamp;
     const Eigen::Vector3d rate = config_.imu_mount.rotation * input.imu.angular_velocity;
-    const Eigen::Vector3d force = config_.imu_mount.rotation * input.imu.specific_force;
+    // The IMU sits off base_link: its specific force carries the tangential
+    // and centripetal accelerations of its lever arm l, removed here once
+    // (f_body = f_imu - alpha x l - w x (w x l), alpha from consecutive
+    // rates). A docked vehicle rocking on its magnet at 1-2 rad/s^2 would
+    // otherwise put centimetres per second of error into the velocity.
+    const Eigen::Vector3d& lever = config_.imu_mount.lever_arm;
+    const Eigen::Vector3d alpha = dt > 0.0
+                                      ? Eigen::Vector3d((rate - slot(size_ - 1).angular_rate) / dt)
+                                      : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d force = config_.imu_mount.rotation * input.imu.specific_force -
+                                  alpha.cross(lever) - rate.cross(rate.cross(lever));
     if (!(dt > 0.0)) {
       ++counters_.imu_out_of_order;
     } else if (dt > config_.max_imu_gap) {

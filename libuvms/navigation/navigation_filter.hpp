@@ -2,12 +2,14 @@
 
 // The vehicle's navigation filter: an error-state extended Kalman filter in
 // NED, run at the IMU (control) rate. The nominal state is position and
-// velocity in NED, body attitude and gyro bias; the 12-dimensional error
-// state [dp, dv, dtheta, dbg] carries the covariance, with dtheta a small
-// rotation in NED (R_true = Exp(dtheta) * R). Prediction integrates the
-// IMU's angular rate and specific force; DVL bottom-track velocity (with its
-// lever arm), depth, position fixes (GPS, USBL), AHRS attitude and true
-// heading correct it.
+// velocity in NED, body attitude, gyro bias and accelerometer bias; the
+// 15-dimensional error state [dp, dv, dtheta, dbg, dba] carries the
+// covariance, with dtheta a small rotation in NED (R_true = Exp(dtheta) * R).
+// The accelerometer bias is a state because an unestimated one leaks into
+// the velocity between DVL samples: 1 mg of vertical bias alone held a docked
+// vehicle's heave loop pushing against its magnet at 6 mm/s of phantom heave. Prediction integrates
+// the IMU's angular rate and specific force; DVL bottom-track velocity (with its lever arm), depth,
+// position fixes (GPS, USBL), AHRS attitude and true heading correct it.
 //
 // Late measurements are fused at their stamp: the filter keeps the last
 // `history` seconds of ticks (prior state, covariance, IMU sample and the
@@ -32,7 +34,7 @@
 
 namespace uvms::navigation {
 
-inline constexpr int kErrorStateDim = 12;
+inline constexpr int kErrorStateDim = 15;
 using ErrorCovariance = Eigen::Matrix<double, kErrorStateDim, kErrorStateDim>;
 
 /// The nominal state: body frame (base_link) in NED.
@@ -41,6 +43,7 @@ struct NavigationState {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();               ///< [m/s] NED
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body to NED
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();              ///< [rad/s] body frame
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();             ///< [m/s^2] body frame
 };
 
 /// Which aiding is missing and whether the estimate may be flown on.
@@ -73,7 +76,7 @@ struct NavigationEstimate {
   NavigationState state;
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   ///< [m/s] body frame
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< [rad/s] body, bias removed
-  ErrorCovariance covariance = ErrorCovariance::Identity();    ///< of [dp, dv, dtheta, dbg]
+  ErrorCovariance covariance = ErrorCovariance::Identity();    ///< of [dp, dv, dtheta, dbg, dba]
   NavigationStatus status;
 };
 

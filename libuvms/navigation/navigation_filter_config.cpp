@@ -48,19 +48,23 @@ NavigationFilterConfig NavigationFilterConfig::fromConfig(const ConfigNode& node
   c.max_imu_gap = node.getInRange("max_imu_gap", c.imu_period, 1.0);
 
   const ConfigNode imu = node["imu"];
-  imu.expectOnly({"mount", "gyro_noise", "accel_noise", "gyro_bias_walk", "velocity_walk"});
+  imu.expectOnly(
+      {"mount", "gyro_noise", "accel_noise", "gyro_bias_walk", "accel_bias_walk", "velocity_walk"});
   c.imu_mount = parseSensorMount(imu["mount"]);
   c.gyro_noise = imu.getInRange("gyro_noise", 1e-9, 1.0);
   c.accel_noise = imu.getInRange("accel_noise", 1e-9, 10.0);
   c.gyro_bias_walk = imu.getInRange("gyro_bias_walk", 0.0, 1.0);
+  c.accel_bias_walk = imu.getInRange("accel_bias_walk", 0.0, 1.0);
   c.velocity_walk = imu.getInRange("velocity_walk", 0.0, 10.0);
 
   const ConfigNode initial = node["initial_stddev"];
-  initial.expectOnly({"position", "velocity", "attitude", "gyro_bias"});
+  initial.expectOnly({"position", "depth", "velocity", "attitude", "gyro_bias", "accel_bias"});
   c.initial_position_stddev = initial.getInRange("position", 1e-6, 1e5);
+  c.initial_depth_stddev = initial.getInRange("depth", 1e-6, 1e5);
   c.initial_velocity_stddev = initial.getInRange("velocity", 1e-6, 100.0);
   c.initial_attitude_stddev = initial.getInRange("attitude", 1e-6, 3.2);
   c.initial_gyro_bias_stddev = initial.getInRange("gyro_bias", 1e-9, 1.0);
+  c.initial_accel_bias_stddev = initial.getInRange("accel_bias", 1e-9, 10.0);
 
   c.attitude = parseAiding(node["attitude"], {"roll_pitch_stddev", "heading_stddev"});
   c.roll_pitch_stddev = node["attitude"].getInRange("roll_pitch_stddev", 1e-6, 1.0);

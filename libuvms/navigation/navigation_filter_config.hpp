@@ -41,15 +41,20 @@ struct NavigationFilterConfig {
   double max_imu_gap = 0.1;
 
   SensorMount imu_mount;
-  double gyro_noise = 1.745e-5;  ///< [rad/s] per sample
-  double accel_noise = 5e-4;     ///< [m/s^2] per sample
-  double gyro_bias_walk = 1e-5;  ///< [rad/s/sqrt(s)]
-  double velocity_walk = 0.0;    ///< [m/s/sqrt(s)] unmodelled accelerations (accel bias)
+  double gyro_noise = 1.745e-5;   ///< [rad/s] per sample
+  double accel_noise = 5e-4;      ///< [m/s^2] per sample
+  double gyro_bias_walk = 1e-5;   ///< [rad/s/sqrt(s)]
+  double accel_bias_walk = 1e-4;  ///< [m/s^2/sqrt(s)]
+  double velocity_walk = 0.0;     ///< [m/s/sqrt(s)] accelerations the IMU does not see
 
-  double initial_position_stddev = 1.0;    ///< [m]
-  double initial_velocity_stddev = 0.5;    ///< [m/s]
-  double initial_attitude_stddev = 0.05;   ///< [rad]
-  double initial_gyro_bias_stddev = 1e-3;  ///< [rad/s]
+  double initial_position_stddev = 1.0;  ///< [m] north and east
+  /// [m] down: the vehicle may start at any depth, which the first pressure
+  /// sample must be able to tell the filter (a tight figure here gates it).
+  double initial_depth_stddev = 100.0;
+  double initial_velocity_stddev = 0.5;     ///< [m/s]
+  double initial_attitude_stddev = 0.05;    ///< [rad]
+  double initial_gyro_bias_stddev = 1e-3;   ///< [rad/s]
+  double initial_accel_bias_stddev = 0.01;  ///< [m/s^2]
 
   AidingConfig attitude;
   double roll_pitch_stddev = 0.0035;        ///< [rad]

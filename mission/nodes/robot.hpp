@@ -118,7 +118,12 @@ class VehicleInterface {
   /// Which body DOFs are velocity-controlled; the others are in thrust mode
   /// (zero wrench plus the reaction feed-forward).
   virtual void setVelocityControlledDofs(const std::array<bool, 6>& dofs) = 0;
+  /// The navigation's pose of the vehicle (never the anchor).
   virtual Eigen::Isometry3d vehiclePose() const = 0;
+  /// Docked, the arms work relative to the structure as the vehicle was when
+  /// anchoring began (ControlPipeline::setAnchored); released, on the
+  /// navigation again.
+  virtual void setPoseAnchored(bool anchored) = 0;
   /// Filtered time derivative of the surge velocity [m/s^2], computed at the
   /// control rate (the docking contact detector of Fig. 16).
   virtual double surgeAcceleration() const = 0;

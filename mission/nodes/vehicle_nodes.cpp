@@ -1,4 +1,5 @@
-// SetVehicleControlMode, RecordVehiclePose, IsAttached, TestAttachment, Surface.
+// SetVehicleControlMode, RecordVehiclePose, AnchorPose, IsAttached, TestAttachment,
+// Surface.
 
 #include <map>
 
@@ -50,6 +51,25 @@ class RecordVehiclePose final : public bt::ActionNode {
   Status onStart() override {
     return setOutput("pose", vehicle_.vehiclePose()) ? Status::Success
                                                      : fail("output 'pose' is not bound");
+  }
+  Status onRunning() override { return Status::Success; }
+
+  VehicleInterface& vehicle_;
+};
+
+class AnchorPose final : public bt::ActionNode {
+ public:
+  AnchorPose(const bt::NodeConfig& config, VehicleInterface& vehicle)
+      : ActionNode(config), vehicle_(vehicle) {}
+
+ private:
+  Status onStart() override {
+    const bool* anchored = getInput<bool>("anchored");
+    if (anchored == nullptr) {
+      return Status::Failure;
+    }
+    vehicle_.setPoseAnchored(*anchored);
+    return Status::Success;
   }
   Status onRunning() override { return Status::Success; }
 
@@ -196,6 +216,14 @@ void registerVehicleNodes(bt::NodeFactory& factory) {
       "RecordVehiclePose", "writes the vehicle pose to `pose`",
       {outputPort<Eigen::Isometry3d>("pose", "the vehicle pose now")}, [](const bt::NodeConfig& c) {
         return std::make_unique<RecordVehiclePose>(c, c.bound<VehicleInterface>());
+      }));
+  markInstantaneous(factory.registerAction(
+      "AnchorPose",
+      "docked: the arms work relative to the structure as the vehicle was now, so that the "
+      "navigation's drift does not move them (anchored: false returns them to the navigation)",
+      {inputPort<bool>("anchored", "true to anchor, false to release").withDefault(true)},
+      [](const bt::NodeConfig& c) {
+        return std::make_unique<AnchorPose>(c, c.bound<VehicleInterface>());
       }));
   factory.registerCondition(
       "IsAttached", "the vehicle is within max_drift of where it docked",

@@ -32,8 +32,17 @@ ControlPipeline::ControlPipeline(const RuntimeConfig& config, const VehicleDevic
   }
 }
 
-void ControlPipeline::start(double now) {
+void ControlPipeline::startDevices(double now) {
   bridge_.start(now);
+}
+
+const drivers::Device* ControlPipeline::awaitDevices(double now) noexcept {
+  read(now);
+  hold(state_.status);
+  return bridge_.firstNotReady();
+}
+
+void ControlPipeline::start(double now) {
   read(now);
   if (state_.status != TickStatus::kOk) {
     throw std::runtime_error(
@@ -80,7 +89,10 @@ void ControlPipeline::tick(double now) noexcept {
     hold(state_.status);
     return;
   }
-  forwardKinematics(model_, data_, state_.sensed.vehicle_pose, state_.sensed.q);
+  if (!state_.anchored) {
+    state_.kinematic_pose = state_.sensed.vehicle_pose;
+  }
+  forwardKinematics(model_, data_, state_.kinematic_pose, state_.sensed.q);
 
   contact_.update({&data_, state_.sensed.ft_raw, dt_}, state_.contact);
 
@@ -124,6 +136,13 @@ void ControlPipeline::hold(TickStatus why) noexcept {
   state_.commands.thruster_setpoints.setZero();
   state_.body_wrench.setZero();
   bridge_.hold();
+}
+
+void ControlPipeline::setAnchored(bool anchored) noexcept {
+  if (anchored && !state_.anchored) {
+    state_.kinematic_pose = state_.sensed.vehicle_pose;
+  }
+  state_.anchored = anchored;
 }
 
 void ControlPipeline::stop() noexcept {

@@ -41,6 +41,10 @@ struct TickState {
   Vector6d body_wrench = Vector6d::Zero();  ///< achieved by the thrusters [N, N m]
   /// Filtered d(surge)/dt [m/s^2]: the docking contact detector of Fig. 16.
   double surge_acceleration = 0.0;
+  /// The vehicle pose the kinematics used: the navigation's, or while
+  /// anchored the navigation's at the time of anchoring (setAnchored).
+  Eigen::Isometry3d kinematic_pose = Eigen::Isometry3d::Identity();
+  bool anchored = false;
 
   TickState(const Model& model, int thrusters);
 };
@@ -53,14 +57,28 @@ class ControlPipeline {
   /// (std::invalid_argument naming the device). `devices` must outlive it.
   ControlPipeline(const RuntimeConfig& config, const VehicleDevices& devices);
 
-  /// Starts the devices and the startup controllers, reads the first state
-  /// and holds the vehicle where it is (position and heading tasks at the
-  /// measured pose). Throws when a device or a controller cannot start.
+  /// Starts the devices (their start-up errors propagate). The pre-start
+  /// gate then calls awaitDevices() every period until it returns null.
+  void startDevices(double now);
+  /// Updates the devices at `now` with zero commands; returns the first
+  /// device that is not ok yet (its health says why), or null when every
+  /// device is ok with fresh feedback and control may begin.
+  [[nodiscard]] const drivers::Device* awaitDevices(double now) noexcept;
+  /// Starts the startup controllers on the state read at `now` and holds the
+  /// vehicle where it is (position and heading tasks at the measured pose).
+  /// Throws when the state is not usable or a controller cannot start.
   void start(double now);
   /// One control tick at `now` [s].
   void tick(double now) noexcept;
   /// Zero velocities and thrust, then the devices stop.
   void stop() noexcept;
+  /// While anchored, the kinematics take the vehicle to be where the
+  /// navigation put it when anchoring began: docked, the vehicle is fixed to
+  /// the structure, so what the estimate drifts meanwhile (centimetres per
+  /// minute without position aiding) must not move the arms' targets
+  /// relative to the steel. The navigation itself, and vehiclePose(), keep
+  /// running: an attachment check still sees the vehicle move.
+  void setAnchored(bool anchored) noexcept;
 
   const TickState& state() const noexcept { return state_; }
   const Model& model() const noexcept { return model_; }

@@ -89,6 +89,15 @@ void DeviceBridge::start(double now) {
   }
 }
 
+const drivers::Device* DeviceBridge::firstNotReady() const noexcept {
+  for (const drivers::Device* device : all_) {
+    if (device->health().state != drivers::DeviceState::kOk) {
+      return device;
+    }
+  }
+  return nullptr;
+}
+
 void DeviceBridge::read(double now, SensedState& out) noexcept {
   UVMS_ASSERT(out.q.size() == model_.nq && out.qdot.size() == model_.nq &&
               out.effort.size() == model_.nq);
@@ -133,6 +142,7 @@ void DeviceBridge::read(double now, SensedState& out) noexcept {
   }
   out.vehicle_pose = uvms::vehiclePose(nav.position, nav.orientation);
   out.vehicle_velocity << nav.linear_velocity, nav.angular_velocity;
+  out.navigation = {nav.position_stddev, nav.heading_stddev, nav.missing_aiding};
   out.ft_raw = devices_.ft->sample().wrench;
 }
 

@@ -31,6 +31,13 @@ enum class TickStatus {
 
 [[nodiscard]] const char* toString(TickStatus status) noexcept;
 
+/// How far the navigation pose may be trusted (drivers::NavigationSample).
+struct NavigationQuality {
+  double position_stddev = 0.0;  ///< [m] horizontal one-sigma (0: unknown)
+  double heading_stddev = 0.0;   ///< [rad] (0: unknown)
+  unsigned missing_aiding = 0;   ///< bit i: navigation::Aiding(i) missing
+};
+
 /// What the devices measured, in Model order.
 struct SensedState {
   double time = 0.0;  ///< [s] of the tick that read it
@@ -47,6 +54,9 @@ struct SensedState {
   Eigen::VectorXd qdot;    ///< joint velocities (same order) [rad/s, m/s]
   Eigen::VectorXd effort;  ///< joint efforts (same order) [N m, N]
   Eigen::Matrix<double, 6, 1> ft_raw = Eigen::Matrix<double, 6, 1>::Zero();  ///< FT reading
+  /// The navigation's own account of its accuracy (position and heading
+  /// one-sigma, missing aiding), for telemetry and the mission's checks.
+  NavigationQuality navigation;
 };
 
 /// What the tick commands, in Model order.
@@ -83,6 +93,9 @@ class DeviceBridge {
   void hold() noexcept;
   /// hold(), then stops every device.
   void stop() noexcept;
+  /// The first device that is not kOk (starting, faulted or offline), or
+  /// null when all are: the pre-start gate waits for null.
+  [[nodiscard]] const drivers::Device* firstNotReady() const noexcept;
 
   int thrusterCount() const noexcept { return devices_.thrusters->thrusterCount(); }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace uvms::mission {
 namespace {
@@ -22,15 +23,42 @@ std::size_t ticksIn(double max_time, double tree_rate, double period) {
 }  // namespace
 
 MissionLoop::MissionLoop(VehicleRuntime& runtime, bt::Tree& tree, LoopDriver& driver,
-                         const Clock& cpu_clock, double tree_rate, double max_time)
+                         const Clock& cpu_clock, double tree_rate, double max_time,
+                         double startup_timeout)
     : runtime_(runtime),
       tree_(tree),
       driver_(driver),
       cpu_clock_(cpu_clock),
       ticks_per_tree_(0),
       max_time_(max_time),
+      startup_timeout_(startup_timeout),
       tick_times_(ticksIn(max_time, tree_rate, runtime.controlPeriod())) {
   ticks_per_tree_ = std::lround(1.0 / (tree_rate * runtime.controlPeriod()));
+  if (!(startup_timeout > 0.0) || !std::isfinite(startup_timeout)) {
+    throw std::invalid_argument("MissionLoop: startup_timeout must be positive and finite");
+  }
+}
+
+void MissionLoop::awaitDevices() {
+  const double period = runtime_.controlPeriod();
+  runtime_.startDevices(driver_.now());
+  const double deadline = driver_.now() + startup_timeout_;
+  for (;;) {
+    driver_.waitForTick();
+    const double now = driver_.now();
+    const drivers::Device* waiting = runtime_.awaitDevices(now);
+    if (waiting == nullptr) {
+      return;
+    }
+    if (now >= deadline) {
+      const drivers::DeviceHealth health = waiting->health();
+      runtime_.stop();
+      throw std::runtime_error("cannot start: device '" + std::string(waiting->name()) + "' is " +
+                               drivers::toString(health.state) + " after " +
+                               std::to_string(startup_timeout_) + " s: " + health.reason);
+    }
+    driver_.afterTick(period);
+  }
 }
 
 void MissionLoop::addObserver(LoopObserver& observer) {
@@ -39,6 +67,7 @@ void MissionLoop::addObserver(LoopObserver& observer) {
 
 LoopResult MissionLoop::run() {
   LoopResult result;
+  awaitDevices();
   runtime_.start(driver_.now());
   const double period = runtime_.controlPeriod();
   bt::Status status = bt::Status::Running;

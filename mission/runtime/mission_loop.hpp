@@ -53,26 +53,34 @@ struct LoopResult {
 /// The fixed-rate loop of a mission.
 class MissionLoop {
  public:
-  /// `max_time` [s] of mission time (> 0). `cpu_clock` measures each control
-  /// tick (the thread's CPU clock on the vehicle). Everything must outlive
-  /// the loop.
+  /// `max_time` [s] of mission time (> 0); `startup_timeout` [s] (> 0) for
+  /// every device to become ready. `cpu_clock` measures each control tick
+  /// (the thread's CPU clock on the vehicle). Everything must outlive the
+  /// loop.
   MissionLoop(VehicleRuntime& runtime, bt::Tree& tree, LoopDriver& driver, const Clock& cpu_clock,
-              double tree_rate, double max_time);
+              double tree_rate, double max_time, double startup_timeout);
 
   void addObserver(LoopObserver& observer);
 
-  /// Starts the runtime and ticks until the tree finishes or max_time is
-  /// reached (the tree is then halted and the run fails), then stops the
-  /// runtime (zero commands, devices stopped).
+  /// Starts the devices and waits, one period at a time with zero commands,
+  /// until every one is ok (the pre-start gate: nothing moves before the
+  /// navigation is valid and every feedback is fresh); a device not ready
+  /// within startup_timeout stops them all and throws std::runtime_error
+  /// naming it and its reason. Then ticks until the tree finishes or
+  /// max_time is reached (the tree is then halted and the run fails), and
+  /// stops the runtime (zero commands, devices stopped).
   [[nodiscard]] LoopResult run();
 
  private:
+  void awaitDevices();
+
   VehicleRuntime& runtime_;
   bt::Tree& tree_;
   LoopDriver& driver_;
   const Clock& cpu_clock_;
   long ticks_per_tree_;
   double max_time_;
+  double startup_timeout_;
   std::vector<LoopObserver*> observers_;
   TickTimeStatistics tick_times_;
 };

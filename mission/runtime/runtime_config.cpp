@@ -5,9 +5,9 @@
 namespace uvms::mission {
 
 const std::vector<std::string>& runtimeConfigScopes() {
-  static const std::vector<std::string> scopes{"task_priority", "controllers", "trajectories",
-                                               "force",         "thrusters",   "vehicle_controller",
-                                               "camera",        "localization"};
+  static const std::vector<std::string> scopes{
+      "task_priority",      "controllers", "trajectories", "force",     "thrusters",
+      "vehicle_controller", "camera",      "localization", "navigation"};
   return scopes;
 }
 
@@ -42,12 +42,12 @@ RuntimeRoles loadRoles(const ConfigNode& node) {
 }  // namespace
 
 RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& overrides) {
-  root.expectOnly({"files", "rates", "roles", "contact_filter_cutoff", "touch_depth", "sim",
-                   "telemetry", "mission"});
+  root.expectOnly({"files", "rates", "startup_timeout", "roles", "contact_filter_cutoff",
+                   "touch_depth", "sim", "telemetry", "mission"});
   RuntimeConfig config;
   const ConfigNode files = root["files"];
   files.expectOnly({"urdf", "model", "task_priority", "controllers", "trajectories", "force",
-                    "thrusters", "vehicle_controller", "camera", "localization"});
+                    "thrusters", "vehicle_controller", "camera", "localization", "navigation"});
   config.urdf = files["urdf"].asPath();
   config.model = files["model"].asPath();
   const auto load = [&](const std::string& key) {
@@ -61,6 +61,7 @@ RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& o
   config.vehicle_controller = load("vehicle_controller");
   config.camera = load("camera");
   config.localization = load("localization");
+  config.navigation = load("navigation");
   const ConfigNode rates = root["rates"];
   rates.expectOnly({"control", "tree"});
   config.control_rate = rates.getInRange("control", 10.0, 1000.0);
@@ -69,6 +70,7 @@ RuntimeConfig loadRuntimeConfig(const ConfigNode& root, const ConfigOverrides& o
   if (std::abs(ratio - std::round(ratio)) > 1e-9) {
     rates["tree"].fail("the tree rate must divide the control rate");
   }
+  config.startup_timeout = root.getInRange("startup_timeout", 0.1, 3600.0);
   config.contact_filter_cutoff = root.getInRange("contact_filter_cutoff", 0.05, 50.0);
   config.touch_depth = root.getInRange("touch_depth", 0.0, 0.3);
   config.roles = loadRoles(root["roles"]);

@@ -52,8 +52,13 @@ struct RuntimeConfig {
   /// and the localization settings.
   ConfigNode camera{YAML::Node(), ""};
   ConfigNode localization{YAML::Node(), ""};
+  /// The navigation filter, its device and its sensors (navigation.yaml:
+  /// `filter`, `device`, `sensors`).
+  ConfigNode navigation{YAML::Node(), ""};
   double control_rate = 100.0;  ///< [Hz]
   double tree_rate = 10.0;      ///< [Hz] must divide control_rate
+  /// [s] the pre-start gate waits this long for every device to be ready.
+  double startup_timeout = 30.0;
   /// Cut-off of the low-pass on the surge-velocity derivative used by the
   /// docking contact detector [Hz] (Fig. 16 filters out DVL/nav noise).
   double contact_filter_cutoff = 2.0;

@@ -29,7 +29,13 @@ class VehicleRuntime final : public TaskInterface,
   VehicleRuntime(const RuntimeConfig& config, const VehicleDevices& devices,
                  StructureLocalizer& localizer);
 
-  /// Starts the devices and holds the vehicle where it is.
+  /// The pre-start sequence (ControlPipeline): start the devices, await
+  /// them every period until none is left, then start control holding the
+  /// vehicle where it is.
+  void startDevices(double now) { pipeline_.startDevices(now); }
+  [[nodiscard]] const drivers::Device* awaitDevices(double now) noexcept {
+    return pipeline_.awaitDevices(now);
+  }
   void start(double now) { pipeline_.start(now); }
   /// One control tick at `now`; the localizer records the pose. Allocation-free.
   void controlTick(double now) noexcept;
@@ -61,6 +67,7 @@ class VehicleRuntime final : public TaskInterface,
   // VehicleInterface
   void setVelocityControlledDofs(const std::array<bool, 6>& dofs) override;
   Eigen::Isometry3d vehiclePose() const override { return state().sensed.vehicle_pose; }
+  void setPoseAnchored(bool anchored) override { pipeline_.setAnchored(anchored); }
   double surgeAcceleration() const override { return state().surge_acceleration; }
   // ForceInterface
   void tareForceSensor() override;

@@ -79,6 +79,7 @@ trees:
           children:
             - {type: SwitchTasks, ports: {disable: "eca_ee_pose, bravo_ee_pose, bravo_ee_compliant_pose, auv_velocity"}}
         - {type: SetVehicleControlMode, ports: {velocity_dofs: "surge, sway, heave, yaw"}}
+        - {type: AnchorPose, ports: {anchored: false}}
         - {type: ForceSuccess, children: [{type: RetractMagnet}]}
         - {type: ForceSuccess, children: [{type: SubTree, tree: FoldArms}]}
         - {type: Surface, ports: {depth: 0.5, timeout: 180}}

@@ -43,6 +43,10 @@ trees:
         # with it. A magnet that let go would drift 9 cm in the 3 s.
         - {type: TestAttachment, ports: {surge_velocity: -0.03, duration: 3, max_drift: 0.05}}
         - {type: RecordVehiclePose, ports: {pose: "{docked}"}}
+        # Docked: the arms work relative to the structure as the vehicle is
+        # now; the navigation's drift (no position aiding down here) must not
+        # move the probe off its points.
+        - {type: AnchorPose, ports: {anchored: true}}
         - {type: SetVehicleControlMode, ports: {velocity_dofs: heave}}
         # Docked, the vehicle must not move: the vehicle velocity task at
         # zero, above the arm tasks, leaves the Bravo's motion to its joints

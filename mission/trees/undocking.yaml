@@ -10,6 +10,7 @@ trees:
         - {type: SetPhase, ports: {phase: undock}}
         - {type: SwitchTasks, ports: {disable: "bravo_ee_pose, bravo_ee_compliant_pose, eca_ee_pose, auv_velocity"}}
         - {type: SetVehicleControlMode, ports: {velocity_dofs: "surge, sway, heave, yaw"}}
+        - {type: AnchorPose, ports: {anchored: false}}
         - {type: GoToPose, name: hold, ports: {task: auv_position, target: "{docked}", position_tolerance: 0.3, timeout: 20}}
         - {type: RetractMagnet}
         - type: GoToPose

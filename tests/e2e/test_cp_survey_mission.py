@@ -264,3 +264,65 @@ def test_a_lost_arm_holds_the_vehicle_names_the_device_and_floats_it_up(tmp_path
     # The log runs to the end of the mission: nothing lost after the fault.
     last = max(utime for _, utime, _ in events) / 1e6
     assert last >= summary["mission_time"] - 1.0
+
+
+# Acceptance thresholds for the navigation of the default run, fixed before
+# the campaign ran (docs/navigation.md): the estimate's drift from its start
+# and its heading error against the simulator's truth.
+MAX_DRIFT = 0.25          # [m] over the ~170 s mission
+MAX_HEADING_ERROR = 2.0   # [deg]
+DVL_MISSING = 1 << 2      # vehicle_state_t.missing_aiding bits
+DEPTH_MISSING = 1 << 3
+
+
+def vehicle_states(events):
+    return [(utime / 1e6, m) for _, utime, m in events if isinstance(m, uvms_lcm.vehicle_state_t)]
+
+
+def test_default_mission_flies_on_the_navigation_estimate(default_run):
+    _, summary, events, _ = default_run
+    nav = summary["navigation"]
+    assert nav["samples"] > 10000
+    assert nav["final_drift"] < MAX_DRIFT and nav["position_error_max"] < MAX_DRIFT, nav
+    assert nav["heading_error_max"] < MAX_HEADING_ERROR * 3.141592653589793 / 180.0, nav
+    states = vehicle_states(events)
+    # The estimate reports its own uncertainty, and docked it was anchored.
+    assert all(m.position_stddev > 0.0 for _, m in states[10:])
+    phases = {p["name"]: (p["start"], p["start"] + p["duration"]) for p in summary["phases"]}
+    probe_start, probe_end = phases["probe"]
+    assert all(m.anchored for t, m in states if probe_start + 0.1 < t < probe_end - 0.1)
+    assert not any(m.anchored for t, m in states if t < phases["dock"][0])
+
+
+@pytest.mark.parametrize("fault, bit, start, end", [
+    # 20 s without the DVL while approaching the structure: inertial only,
+    # the covariance grows; the DVL comes back before docking.
+    ("{type: dropout, device: dvl, start: 10, duration: 20}", DVL_MISSING, 10.0, 30.0),
+    # The pressure sensor lost for the rest of the run from the middle of
+    # the probing.
+    ("{type: dropout, device: pressure, start: 70}", DEPTH_MISSING, 70.0, None),
+])
+def test_a_navigation_sensor_dropout_is_survived_or_ends_safely_and_shows_in_telemetry(
+        tmp_path, fault, bit, start, end):
+    result, summary, log = run_mission(tmp_path, "--quiet", "--set", f"scenario.faults=[{fault}]")
+    assert summary["outcome"] == "succeeded" or (summary["recovered"] and summary["surfaced"]), \
+        result.stdout
+    assert summary["surfaced"], result.stdout
+    states = vehicle_states(read_log(log))
+    # Missing once the source's timeout has passed, and only then (the
+    # timeouts of apps/config/navigation.yaml are at most 1 s).
+    assert all(m.missing_aiding & bit for t, m in states if start + 1.5 < t < (end or 1e9) - 0.1)
+    assert not any(m.missing_aiding & bit for t, m in states if 1.5 < t < start - 0.1)
+    if end is not None:
+        assert not any(m.missing_aiding & bit for t, m in states if end + 1.5 < t)
+
+
+def test_without_its_ins_the_navigation_never_becomes_ready_and_nothing_moves(tmp_path):
+    summary = tmp_path / "summary.json"
+    result = subprocess.run(
+        [MISSION, "--sim", "--quiet", "--summary", str(summary), "--log", str(tmp_path / "m.lcmlog"),
+         "--set", "scenario.faults=[{type: dropout, device: ins, start: 0}]"],
+        cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert result.returncode != 0
+    assert "cannot start: device 'navigation'" in result.stderr, result.stderr
+    assert "no IMU sample" in result.stderr

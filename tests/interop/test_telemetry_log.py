@@ -48,6 +48,8 @@ def test_every_channel_round_trips_with_its_values(tmp_path):
     assert list(m.position) == [1.5, -2.25, 10.125]
     assert list(m.orientation) == [0.5, 0.5, -0.5, 0.5]
     assert list(m.velocity) == [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    assert (m.position_stddev, m.heading_stddev) == (0.375, 0.0625)
+    assert m.missing_aiding == 0b10100 and m.anchored is True
 
     _, m = by_channel["RT_JOINT_STATE"]
     assert m.num_joints == 3

@@ -52,17 +52,48 @@ structure:
 # (below), so the mission's envelope is a current of about 0.03 m/s.
 current: [0.02, 0.0, 0.0]
 
+# [m] ESTIMATE: the CIRS test pool where the pilot structure stands is about
+# 5 m deep ([PS] models no bottom); the DVL needs 0.5 m of altitude ([SCN]).
+seabed_depth: 5.0
+
 noise:
   navigation:
-    # White noise of the navigation filter's output. ESTIMATES: a DVL/INS
-    # filter's error is mostly slow drift, its sample-to-sample noise small;
-    # more than a few mm (at the probe, 1.3 m from base_link, 0.5 mrad is
-    # 0.7 mm) would shake the docked arm against the steel, which the real
-    # system does not.
-    position: 0.002          # [m]
-    orientation: 0.0005      # [rad]
-    linear_velocity: 0.0015  # [m/s] [SCN] dvl noise velocity
-    angular_velocity: 0.00001745  # [rad/s] [SCN] ins noise angular_velocity
+    # The navigation sensors' errors (drivers/sim/navigation_sensor_parameters.hpp):
+    # "noise" is white per sample, "bias" the standard deviation of a
+    # constant drawn once per run from the seed, "drift" a Gauss-Markov
+    # error {sigma, time}. Radians, metres, seconds.
+    imu:
+      gyro_noise: 1.745e-5   # [rad/s] [SCN] ins noise angular_velocity
+      # ESTIMATE: 10 deg/h turn-on bias, a tactical-grade gyro; worse than
+      # the FOG the [SCN] noise figure suggests, on purpose: the filter must
+      # estimate it from the attitude aiding.
+      gyro_bias: 5.0e-5
+      gyro_bias_walk: 1.0e-6 # [rad/s/sqrt(s)] ESTIMATE
+      accel_noise: 5.0e-4    # [m/s^2] [SCN] ins noise linear_acceleration
+      # ESTIMATE: 0.1 mg; the filter has no accelerometer-bias state and
+      # covers it with its velocity random walk.
+      accel_bias: 1.0e-3
+    attitude:
+      # ESTIMATES of an INS's attitude output: mostly slow error from its
+      # own filter, a heading offset for the run.
+      roll_pitch_noise: 0.0005
+      roll_pitch_drift: {sigma: 0.0017, time: 60.0}   # 0.1 deg
+      heading_noise: 0.001
+      heading_bias: 0.0087                             # 0.5 deg
+      heading_drift: {sigma: 0.0035, time: 300.0}      # 0.2 deg
+    dvl:
+      velocity_noise: 0.0015  # [m/s] [SCN] dvl noise velocity
+      scale_factor: 0.002     # ESTIMATE: 0.2 %, sound speed and calibration
+      misalignment: 0.0087    # [rad] ESTIMATE: 0.5 deg left after installation
+      altitude_noise: 0.001   # [m] [SCN] dvl noise altitude
+    pressure:
+      # [SCN] pressure noise 5 Pa = 5 / (1025 x 9.81) m.
+      depth_noise: 0.0005
+      # ESTIMATE: 1 cm from the sensor's offset and the water density's
+      # uncertainty (1 % of 1 m of head).
+      depth_bias: 0.01
+    gps:
+      position_noise: 0.25    # [m] [SCN] gps noise ned_position
   ft_sensor:
     force: 0.25    # [N] [SCN] ft_sensor noise
     torque: 0.005  # [N m] [SCN] ft_sensor noise

@@ -119,9 +119,39 @@ ft_sensor:
   # [N, N m] [SCN] ft_sensor range.
   range: [2000.0, 2000.0, 2000.0, 40.0, 40.0, 30.0]
 
-navigation:
-  feedback_rate: 100.0  # [Hz] [SCN] ins / odometry rate
-  timeout: 0.1          # [s] ESTIMATE
+# The navigation sensors (drivers/sim/sim_navigation_sensors.hpp); how wrong
+# they are on a run is the scenario's. Mounts in base_link as
+# {xyz, rpy}: [SCN] places them on link "Vehicle", the hull origin, 0.214 m
+# above base_link (apps/config/girona1000.urdf, base_link_to_hull_origin),
+# so each [SCN] z is shifted by -0.214 m. Latencies are ESTIMATES of the
+# true delays, deliberately not the figures the vehicle's drivers are
+# configured with (apps/config/navigation.yaml): a real installation's
+# latencies are known only roughly.
+navigation_sensors:
+  ins:
+    # [SCN] ins origin rpy="3.14159 0.0 3.14159" xyz="0.249 0.377 -0.070".
+    mount: {xyz: [0.249, 0.377, -0.284], rpy: [3.14159, 0.0, 3.14159]}
+    rate: 100.0     # [Hz] [SCN] ins rate
+    latency: 0.002  # [s] ESTIMATE: serial output of a 100 Hz INS
+  dvl:
+    # [SCN] dvl origin rpy="0.0 0.0 3.14159" xyz="-0.655 0.0 0.65".
+    mount: {xyz: [-0.655, 0.0, 0.436], rpy: [0.0, 0.0, 3.14159]}
+    rate: 8.0       # [Hz] [SCN] dvl rate
+    latency: 0.06   # [s] ESTIMATE: ping processing and output
+    altitude_min: 0.5   # [m] [SCN] dvl range altitude_min
+    altitude_max: 75.0  # [m] [SCN] dvl range altitude_max
+  pressure:
+    # [SCN] pressure origin xyz="-0.4561 0.35 -0.2073".
+    mount: {xyz: [-0.4561, 0.35, -0.4213], rpy: [0.0, 0.0, 0.0]}
+    rate: 5.0       # [Hz] [SCN] pressure rate
+    latency: 0.015  # [s] ESTIMATE
+  gps:
+    # [SCN] gps origin xyz="-0.455 -0.35 -0.54".
+    mount: {xyz: [-0.455, -0.35, -0.754], rpy: [0.0, 0.0, 0.0]}
+    rate: 1.0       # [Hz] [SCN] gps rate
+    latency: 0.12   # [s] ESTIMATE: receiver solution and NMEA output
+    # [m] ESTIMATE: the antenna needs 5 cm of air above the water.
+    max_antenna_depth: -0.05
 
 camera:
   config: girona1000_camera.yaml

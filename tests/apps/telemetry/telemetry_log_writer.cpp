@@ -41,6 +41,10 @@ void writeEveryChannel(TelemetryPublisher& publisher) {
   state.position = {1.5, -2.25, 10.125};
   state.orientation = {0.5, 0.5, -0.5, 0.5};
   state.velocity = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+  state.position_stddev = 0.375;
+  state.heading_stddev = 0.0625;
+  state.missing_aiding = 0b10100;
+  state.anchored = true;
   publisher.publish(1.0, state);
 
   uvms::JointStateSample joints;

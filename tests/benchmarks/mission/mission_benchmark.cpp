@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include "apps/common/thread_cpu_clock.hpp"
+#include "drivers/nav/filtered_navigation.hpp"
 #include "drivers/sim/plant_parameters.hpp"
 #include "drivers/sim/scenario.hpp"
 #include "drivers/sim/simulator.hpp"
@@ -56,19 +57,23 @@ struct World {
                                        model)),
         sim(model, plant,
             sim::loadScenario(UVMS_SOURCE_DIR "/apps/config/sim/default_scenario.yaml", model,
-                              plant)) {}
+                              plant)),
+        navigation(sim.navigationSensors(), config.navigation) {
+    sim.navigationSensors().setDriverSettings(sim::driverSettings(config.navigation));
+  }
   VehicleDevices devices() {
     VehicleDevices out;
     out.joints = {&sim.ecaArm(), &sim.bravoArm(), &sim.piston()};
     out.thrusters = &sim.thrusters();
     out.ft = &sim.forceTorque();
-    out.navigation = &sim.navigation();
+    out.navigation = &navigation;
     return out;
   }
   uvms::mission::RuntimeConfig config;
   uvms::Model model;
   sim::PlantParameters plant;
   sim::Simulator sim;
+  uvms::drivers::FilteredNavigation navigation;
 };
 
 /// The mission's tree over `runtime`, with its inputs from girona1000.yaml.
@@ -140,7 +145,8 @@ Recording recordDefaultMission() {
   Recorder recorder(runtime, recording);
   SimDriver driver(world.sim);
   const uvms::apps::ThreadCpuClock cpu;
-  uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu, world.config.tree_rate, 1800.0);
+  uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu, world.config.tree_rate, 1800.0,
+                                  world.config.startup_timeout);
   loop.addObserver(recorder);
   recording.status = loop.run().status;
   return recording;
@@ -322,7 +328,8 @@ void BM_ControlStackReplay(benchmark::State& state) {
     const ReplayClock clock(driver);
     const auto tree = missionTree(runtime, progress, clock);
     const uvms::apps::ThreadCpuClock cpu;
-    uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu, world.config.tree_rate, 1800.0);
+    uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu, world.config.tree_rate, 1800.0,
+                                    world.config.startup_timeout);
     state.ResumeTiming();
     const uvms::mission::LoopResult result = loop.run();
     state.PauseTiming();
@@ -355,6 +362,7 @@ class NoLocalizer final : public uvms::mission::StructureLocalizer {
 /// end-effector tasks.
 struct Stack {
   Stack() : runtime(world.config, world.devices(), localizer) {
+    runtime.startDevices(0.0);
     runtime.start(0.0);
     const uvms::Data& data = runtime.pipeline().data();
     const auto frame = [&](const char* role) {

@@ -5,3 +5,5 @@ uvms_gtest(sim_plant_test
 uvms_gtest(sim_config_test SOURCES plant_parameters_test.cpp scenario_test.cpp DEPS uvms::sim)
 uvms_gtest(simulator_test SOURCES simulator_test.cpp DEPS uvms::sim)
 uvms_gtest(sim_camera_test SOURCES sim_camera_test.cpp DEPS uvms::sim)
+uvms_gtest(sim_navigation_sensors_test SOURCES sim_navigation_sensors_test.cpp
+  DEPS uvms::sim uvms::nav uvms_test_support)

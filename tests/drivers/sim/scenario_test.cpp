@@ -57,6 +57,9 @@ TEST(Scenario, DefaultFileLoads) {
   EXPECT_EQ(s.structure.markers[1].id, 122);
   EXPECT_DOUBLE_EQ(s.structure.markers[1].height, 0.6);
   EXPECT_DOUBLE_EQ(s.noise.ft_force, 0.25);
+  EXPECT_DOUBLE_EQ(s.noise.navigation.dvl_velocity_noise, 0.0015);
+  EXPECT_DOUBLE_EQ(s.noise.navigation.heading_drift.time, 300.0);
+  EXPECT_DOUBLE_EQ(s.seabed_depth, 5.0);
   EXPECT_TRUE(s.faults.empty());
   EXPECT_EQ(s.initial_q.size(), model().nq);
   // Heading east, towards the structure.
@@ -70,7 +73,7 @@ TEST(Scenario, FaultsAreParsed) {
                "  - {type: dropout, device: ft_sensor, start: 3.0, duration: 0.5}\n"
                "  - {type: thruster_failure, thruster: thruster_5, efficiency: 0.0, start: 1.0}\n"
                "  - {type: ft_bias_step, wrench: [1, 2, 3, 0.1, 0.2, 0.3], start: 2.0}\n"
-               "  - {type: navigation_offset, offset: [0.5, 0, 0], start: 4.0, duration: 1.0}\n"
+               "  - {type: dropout, device: dvl, start: 4.0, duration: 20.0}\n"
                "  - {type: magnet_weakening, factor: 0.5, start: 5.0}\n");
   const Scenario s = parse(text);
   ASSERT_EQ(s.faults.size(), 5u);
@@ -82,7 +85,8 @@ TEST(Scenario, FaultsAreParsed) {
   EXPECT_EQ(s.faults[1].thruster, 4);
   EXPECT_TRUE(s.faults[1].activeAt(1e6));  // no duration: for the rest of the run
   EXPECT_DOUBLE_EQ(s.faults[2].wrench[5], 0.3);
-  EXPECT_DOUBLE_EQ(s.faults[3].offset.x(), 0.5);
+  EXPECT_EQ(s.faults[3].device, SimDevice::kDvl);
+  EXPECT_TRUE(s.faults[3].activeAt(23.9));
   EXPECT_DOUBLE_EQ(s.faults[4].factor, 0.5);
 }
 
@@ -95,6 +99,11 @@ TEST(Scenario, BadFilesNameFileLineAndKey) {
   expectError("    eca_piston: 0.0\n", "    eca_pistn: 0.0\n", "initial_state.joints",
               "unknown key 'eca_pistn'");
   expectError("current: [0.02, 0.0, 0.0]", "current: [0.02, 0.0]", "current", "3");
+  expectError("seabed_depth: 5.0", "seabed_depth: 2.0", "seabed_depth", "below the seabed");
+  expectError("      gyro_noise: 1.745e-5", "      gyro_noise: -1",
+              "noise.navigation.imu.gyro_noise", "range");
+  expectError("heading_drift: {sigma: 0.0035, time: 300.0}", "heading_drift: {sigma: 0.0035}",
+              "noise.navigation.attitude.heading_drift", "time");
   expectError("  holding_force: 250.0", "  holding_force: lots", "magnet.holding_force", "number");
   expectError("faults: []", "faults: [{type: meteor, start: 1.0}]", "faults[0].type",
               "unknown fault type 'meteor'");

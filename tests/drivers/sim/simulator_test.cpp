@@ -74,7 +74,6 @@ TEST(Simulator, DevicesStartAndTurnOkWithTheirFirstFeedback) {
   // Feedback is the initial state.
   const Scenario s = quietScenario();
   EXPECT_DOUBLE_EQ(sim.bravoArm().feedback().position[1], s.initial_q[5]);
-  EXPECT_TRUE(sim.navigation().sample().position.isApprox(s.initial_pose.translation(), 1e-12));
 }
 
 // Each simulated JointDevice names its columns after the Model's joints, in
@@ -159,11 +158,19 @@ std::vector<double> snapshot(Simulator& sim) {
   add(sim.thrusters().feedback().rpm);
   const WrenchSample& ft = sim.forceTorque().sample();
   out.insert(out.end(), ft.wrench.data(), ft.wrench.data() + 6);
-  const NavigationSample& nav = sim.navigation().sample();
-  out.insert(out.end(), nav.position.data(), nav.position.data() + 3);
-  out.insert(out.end(), nav.orientation.coeffs().data(), nav.orientation.coeffs().data() + 4);
-  out.insert(out.end(), nav.linear_velocity.data(), nav.linear_velocity.data() + 3);
-  out.insert(out.end(), nav.angular_velocity.data(), nav.angular_velocity.data() + 3);
+  ImuQueue imu;
+  AidingQueue aiding;
+  sim.navigationSensors().poll(sim.clock().now(), imu, aiding);
+  for (std::size_t i = 0; i < imu.size(); ++i) {
+    add(imu[i].angular_velocity);
+    add(imu[i].specific_force);
+  }
+  for (std::size_t i = 0; i < aiding.size(); ++i) {
+    out.push_back(navigation::stampOf(aiding[i]));
+    if (const auto* dvl = std::get_if<navigation::DvlSample>(&aiding[i])) {
+      add(dvl->velocity);
+    }
+  }
   return out;
 }
 
@@ -195,7 +202,7 @@ TEST(Simulator, SameSeedGivesTheSameRunBitForBit) {
   Simulator d(model(), defaultPlant(), scenario);
   startAll(d);
   tick(d, 0);
-  EXPECT_NE(c.navigation().sample().position, d.navigation().sample().position);
+  EXPECT_NE(c.forceTorque().sample().wrench, d.forceTorque().sample().wrench);
   CameraFrame fc, fd;
   ASSERT_TRUE(c.camera().tryGrab(fc));
   ASSERT_TRUE(d.camera().tryGrab(fd));
@@ -204,25 +211,19 @@ TEST(Simulator, SameSeedGivesTheSameRunBitForBit) {
 
 TEST(Simulator, NoiseHasTheConfiguredSpread) {
   Scenario scenario = quietScenario();
-  scenario.noise.navigation_position = 0.05;
   scenario.noise.ft_force = 0.25;
   Simulator sim(model(), defaultPlant(), scenario);
   startAll(sim);
-  double sum = 0.0, squares = 0.0, ft_sum = 0.0, ft_squares = 0.0;
+  double ft_sum = 0.0, ft_squares = 0.0;
   const int n = 4000;
   for (int i = 0; i < n; ++i) {
     updateAll(sim);
-    const double e = sim.navigation().sample().position.x() - sim.plant().state().position.x();
-    sum += e;
-    squares += e * e;
     const double f = sim.forceTorque().sample().wrench[0] - sim.plant().outputs().ft_wrench[0];
     ft_sum += f;
     ft_squares += f * f;
     sim.step(kTick);
   }
   // Standard error of a standard deviation from n samples: sigma / sqrt(2n) ~ 1.1 %.
-  EXPECT_NEAR(std::sqrt(squares / n - (sum / n) * (sum / n)), 0.05, 0.05 * 0.05);
-  EXPECT_NEAR(sum / n, 0.0, 4.0 * 0.05 / std::sqrt(n));
   EXPECT_NEAR(std::sqrt(ft_squares / n - (ft_sum / n) * (ft_sum / n)), 0.25, 0.25 * 0.05);
 }
 
@@ -273,10 +274,9 @@ TEST(Simulator, DropoutTripsTheWatchdogAndRecovers) {
   EXPECT_GT(sim.camera().exposures(), 0u);
 }
 
-TEST(Simulator, InjectedThrusterNavigationAndForceFaults) {
+TEST(Simulator, InjectedThrusterAndForceFaults) {
   const Scenario s = withFaults(
       "  - {type: thruster_failure, thruster: thruster_5, efficiency: 0.0, start: 0.5}\n"
-      "  - {type: navigation_offset, offset: [0.5, -0.2, 0.1], start: 1.0}\n"
       "  - {type: ft_bias_step, wrench: [3, 0, -2, 0, 0.1, 0], start: 1.0}\n");
   Simulator sim(model(), defaultPlant(), s);
   startAll(sim);
@@ -292,9 +292,6 @@ TEST(Simulator, InjectedThrusterNavigationAndForceFaults) {
   updateAll(sim);
   EXPECT_EQ(sim.plant().outputs().thrust[4], 0.0);
   EXPECT_GT(sim.plant().outputs().thrust[5], 10.0);
-  const Eigen::Vector3d nav_error =
-      sim.navigation().sample().position - sim.plant().state().position;
-  EXPECT_TRUE(nav_error.isApprox(Eigen::Vector3d(0.5, -0.2, 0.1), 1e-9)) << nav_error.transpose();
   Vector6d jump;
   jump << 3, 0, -2, 0, 0.1, 0;
   const Vector6d ft_after = sim.forceTorque().sample().wrench - sim.plant().outputs().ft_wrench;

@@ -25,6 +25,7 @@ ErrorCovariance initialCovariance(const NavigationFilterConfig& c) {
   p.block<3, 3>(3, 3).diagonal().setConstant(sq(c.initial_velocity_stddev));
   p.block<3, 3>(6, 6).diagonal().setConstant(sq(c.initial_attitude_stddev));
   p.block<3, 3>(9, 9).diagonal().setConstant(sq(c.initial_gyro_bias_stddev));
+  p.block<3, 3>(12, 12).diagonal().setConstant(sq(c.initial_accel_bias_stddev));
   return p;
 }
 
@@ -86,9 +87,9 @@ TEST(NavigationFilter, NeesStaysWithinChiSquareBoundsOverSeeds) {
       }
     }
   }
-  // Average NEES over the seeds is chi-square with 12 * kSeeds degrees of
+  // Average NEES over the seeds is chi-square with 15 * kSeeds degrees of
   // freedom, divided by kSeeds; 99% two-sided bounds.
-  const double dof = 12.0 * kSeeds;
+  const double dof = static_cast<double>(kErrorStateDim) * kSeeds;
   const double lo = chiSquareQuantile(dof, -2.576) / kSeeds;
   const double hi = chiSquareQuantile(dof, 2.576) / kSeeds;
   int inside = 0;
@@ -131,6 +132,43 @@ TEST(NavigationFilter, InitializesFromTheFirstAttitudeSampleAndConverges) {
   EXPECT_LT(e.segment<3>(3).norm(), 0.02);  // m/s
   EXPECT_LT(e.segment<3>(6).norm(), 0.01);  // rad
   EXPECT_LT(e.segment<3>(9).norm(), 3e-4);  // rad/s, from 2.7e-3
+}
+
+// Started at the origin of its frame, the filter learns the depth from the
+// first pressure sample however deep the vehicle is: its initial down
+// one-sigma lets the sample through the gate.
+TEST(NavigationFilter, TakesItsDepthFromTheFirstPressureSampleAtAnyDepth) {
+  NavigationFilterConfig config = testConfig();
+  config.initial_depth_stddev = 100.0;
+  SimulatedDive dive(config, 11);
+  dive.truth.position.z() = 60.0;
+  NavigationFilter filter(config);
+  NavigationEstimate out;
+  for (int k = 0; k < 200; ++k)
+    tick(filter, dive, k, Feeds{}, out);
+  EXPECT_EQ(filter.counters().outliers[static_cast<int>(Aiding::kDepth)], 0u);
+  EXPECT_LT(std::abs(dive.error(out.state)[2]), 0.05);
+}
+
+// The accelerometer bias is a state: the DVL and the depth reveal it, and
+// the velocity no longer carries it between DVL samples.
+TEST(NavigationFilter, EstimatesTheAccelerometerBias) {
+  const NavigationFilterConfig config = testConfig();
+  SimulatedDive dive(config, 5);
+  dive.truth.accel_bias = Eigen::Vector3d(0.01, -0.008, 0.012);
+  NavigationFilter filter(config);
+  NavigationState start = dive.truth;
+  start.accel_bias.setZero();
+  ErrorCovariance p0 = initialCovariance(config);
+  p0.block<3, 3>(12, 12).diagonal().setConstant(0.02 * 0.02);
+  filter.initialize(0.0, start, p0);
+  NavigationEstimate out;
+  for (int k = 1; k <= 12000; ++k)
+    tick(filter, dive, k, Feeds{}, out);
+  // Down is observed through the depth, the horizontal axes through the DVL
+  // as the vehicle turns (the trajectory's yaw rate).
+  EXPECT_LT((out.state.accel_bias - dive.truth.accel_bias).norm(), 3e-3);
+  EXPECT_LT(dive.error(out.state).segment<3>(3).norm(), 0.01);
 }
 
 TEST(NavigationFilter, DvlLeverArmExplainsTheVelocityOfARotatingVehicle) {

@@ -36,6 +36,8 @@ inline NavigationFilterConfig testConfig() {
   c.initial_velocity_stddev = 0.1;
   c.initial_attitude_stddev = 0.02;
   c.initial_gyro_bias_stddev = 2e-3;
+  c.initial_accel_bias_stddev = 5e-3;
+  c.accel_bias_walk = 1e-4;
   return c;
 }
 
@@ -54,20 +56,23 @@ class SimulatedDive {
     truth.orientation = rotationVector({0.05, -0.03, 0.7});
     for (int i = 0; i < 3; ++i)
       truth.gyro_bias[i] = c_.initial_gyro_bias_stddev * gauss();
+    for (int i = 0; i < 3; ++i)
+      truth.accel_bias[i] = c_.initial_accel_bias_stddev * gauss();
   }
 
   /// The filter's starting point: truth plus an error drawn from `covariance`.
   NavigationState perturbedStart(const ErrorCovariance& covariance) {
     const Eigen::LLT<ErrorCovariance> llt(covariance);
-    Eigen::Matrix<double, 12, 1> n;
-    for (int i = 0; i < 12; ++i)
+    Eigen::Matrix<double, kErrorStateDim, 1> n;
+    for (int i = 0; i < kErrorStateDim; ++i)
       n[i] = gauss();
-    const Eigen::Matrix<double, 12, 1> e = llt.matrixL() * n;
+    const Eigen::Matrix<double, kErrorStateDim, 1> e = llt.matrixL() * n;
     NavigationState s = truth;
     s.position -= e.segment<3>(0);
     s.velocity -= e.segment<3>(3);
     s.orientation = rotationVector(-e.segment<3>(6)) * truth.orientation;
     s.gyro_bias -= e.segment<3>(9);
+    s.accel_bias -= e.segment<3>(12);
     return s;
   }
 
@@ -89,13 +94,19 @@ class SimulatedDive {
     const Eigen::Matrix3d sensor_from_body = c_.imu_mount.rotation.transpose();
     ImuSample imu;
     imu.angular_velocity = sensor_from_body * (omega + truth.gyro_bias) + c_.gyro_noise * gauss3();
+    // At the IMU, off base_link by its lever arm l: the tangential and
+    // centripetal accelerations add (alpha from the rate's derivative).
+    const Eigen::Vector3d& l = c_.imu_mount.lever_arm;
+    const Eigen::Vector3d alpha = (rate(t + 1e-6) - rate(t - 1e-6)) / 2e-6;
+    const Eigen::Vector3d body_force = r.transpose() * (a - Eigen::Vector3d(0, 0, c_.gravity)) +
+                                       alpha.cross(l) + omega.cross(omega.cross(l));
     imu.specific_force =
-        sensor_from_body * (r.transpose() * (a - Eigen::Vector3d(0, 0, c_.gravity))) +
-        c_.accel_noise * gauss3();
+        sensor_from_body * (body_force + truth.accel_bias) + c_.accel_noise * gauss3();
     truth.position += truth.velocity * dt + 0.5 * a * dt * dt;
     truth.velocity += a * dt;
     truth.orientation = (truth.orientation * rotationVector(omega * dt)).normalized();
     truth.gyro_bias += c_.gyro_bias_walk * std::sqrt(dt) * gauss3();
+    truth.accel_bias += c_.accel_bias_walk * std::sqrt(dt) * gauss3();
     last_rate = omega;
     t += dt;
     imu.stamp = t;
@@ -133,14 +144,15 @@ class SimulatedDive {
     return s;
   }
 
-  /// [dp, dv, dtheta, dbg] of an estimate, in the filter's error convention.
-  Eigen::Matrix<double, 12, 1> error(const NavigationState& estimate) const {
-    Eigen::Matrix<double, 12, 1> e;
+  /// [dp, dv, dtheta, dbg, dba] of an estimate, in the filter's error convention.
+  Eigen::Matrix<double, kErrorStateDim, 1> error(const NavigationState& estimate) const {
+    Eigen::Matrix<double, kErrorStateDim, 1> e;
     e.segment<3>(0) = truth.position - estimate.position;
     e.segment<3>(3) = truth.velocity - estimate.velocity;
     const Eigen::AngleAxisd aa(truth.orientation * estimate.orientation.conjugate());
     e.segment<3>(6) = std::remainder(aa.angle(), 2.0 * M_PI) * aa.axis();
     e.segment<3>(9) = truth.gyro_bias - estimate.gyro_bias;
+    e.segment<3>(12) = truth.accel_bias - estimate.accel_bias;
     return e;
   }
 

@@ -25,6 +25,7 @@ struct Pipeline : ::testing::Test {
 
   void SetUp() override {
     vehicle.navigation.sample_.position << 10.0, 5.0, 8.0;
+    pipeline.startDevices(now);
     pipeline.start(now);
   }
   void tick(int ticks = 1) {
@@ -145,6 +146,7 @@ TEST(PipelineStart, APistonMeasuredJustOutsideItsStrokeIsHeldAtItsEnd) {
   testing::ScriptedVehicle vehicle;
   vehicle.piston.feedback_.position[0] = -1e-4;
   ControlPipeline pipeline{girona(), vehicle.devices()};
+  pipeline.startDevices(0.0);
   ASSERT_NO_THROW(pipeline.start(0.0));
   pipeline.tick(0.01);
   EXPECT_EQ(pipeline.state().status, TickStatus::kOk);

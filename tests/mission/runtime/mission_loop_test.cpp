@@ -73,15 +73,17 @@ struct Loop : ::testing::Test {
 
 TEST_F(Loop, TheTreeTicksAtItsRateAndTheObserversEveryTick) {
   const auto work = tree("RUNNING,RUNNING,SUCCESS");
-  MissionLoop loop(runtime, *work, driver, cpu, /*tree_rate=*/10.0, /*max_time=*/60.0);
+  MissionLoop loop(runtime, *work, driver, cpu, /*tree_rate=*/10.0, /*max_time=*/60.0,
+                   /*startup_timeout=*/1.0);
   loop.addObserver(observer);
   const LoopResult result = loop.run();
   EXPECT_EQ(result.status, bt::Status::Success);
   EXPECT_FALSE(result.timed_out);
-  // Tree ticks at control ticks 0, 10 and 20 (100 Hz control, 10 Hz tree).
+  // Tree ticks at control ticks 0, 10 and 20 (100 Hz control, 10 Hz tree);
+  // one more wait for the pre-start gate, whose devices are ready at once.
   EXPECT_EQ(result.control_ticks, 21);
   EXPECT_EQ(observer.control_ticks, 21);
-  EXPECT_EQ(driver.waits, 21);
+  EXPECT_EQ(driver.waits, 22);
   ASSERT_EQ(observer.tree_ticks.size(), 3U);
   EXPECT_NEAR(observer.tree_ticks[1] - observer.tree_ticks[0], 0.1, 1e-12);
   EXPECT_NEAR(observer.tree_ticks[2], 0.2, 1e-12);
@@ -90,9 +92,46 @@ TEST_F(Loop, TheTreeTicksAtItsRateAndTheObserversEveryTick) {
   EXPECT_EQ(runtime.state().status, TickStatus::kOk);
 }
 
+// Nothing moves before every device is ready: the gate updates them with
+// zero commands, one period at a time, and control starts at the first
+// period they all are ok.
+TEST_F(Loop, ControlStartsOnlyOnceEveryDeviceIsReady) {
+  vehicle.navigation.updates_until_ok = 30;
+  const auto work = tree("RUNNING,SUCCESS");
+  MissionLoop loop(runtime, *work, driver, cpu, 10.0, 60.0, /*startup_timeout=*/1.0);
+  loop.addObserver(observer);
+  const LoopResult result = loop.run();
+  EXPECT_EQ(result.status, bt::Status::Success);
+  // 30 updates of the gate, 29 periods stepped between them.
+  ASSERT_FALSE(observer.tree_ticks.empty());
+  EXPECT_NEAR(observer.tree_ticks.front(), 0.29, 1e-9);
+  // Control ticks only from then on: 0.29 to 0.39 s.
+  EXPECT_EQ(result.control_ticks, 11);
+  EXPECT_EQ(observer.control_ticks, 11);
+  EXPECT_EQ(driver.waits, 30 + 11);
+}
+
+// A device still not ready at the start-up timeout: every device is
+// stopped and the start is refused, naming the device and its reason.
+TEST_F(Loop, ADeviceNotReadyInTimeRefusesTheStartNamingIt) {
+  vehicle.navigation.updates_until_ok = 1000;
+  const auto work = tree("SUCCESS");
+  MissionLoop loop(runtime, *work, driver, cpu, 10.0, 60.0, /*startup_timeout=*/0.5);
+  try {
+    (void)loop.run();
+    FAIL() << "the start was not refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("device 'navigation' is starting"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("scripted start-up"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(vehicle.bravo.health().state, drivers::DeviceState::kOffline);
+  EXPECT_EQ(observer.control_ticks, 0);
+}
+
 TEST_F(Loop, TheTimeLimitHaltsATreeThatNeverEnds) {
   const auto forever = tree("RUNNING");
-  MissionLoop loop(runtime, *forever, driver, cpu, 10.0, /*max_time=*/1.0);
+  MissionLoop loop(runtime, *forever, driver, cpu, 10.0, /*max_time=*/1.0, 1.0);
   const LoopResult result = loop.run();
   EXPECT_EQ(result.status, bt::Status::Failure);
   EXPECT_TRUE(result.timed_out);
@@ -103,7 +142,7 @@ TEST_F(Loop, TheTimeLimitHaltsATreeThatNeverEnds) {
 
 TEST_F(Loop, EachControlTicksCpuTimeIsMeasuredWithTheInjectedClock) {
   const auto work = tree("RUNNING,SUCCESS");
-  MissionLoop loop(runtime, *work, driver, cpu, 10.0, 60.0);
+  MissionLoop loop(runtime, *work, driver, cpu, 10.0, 60.0, 1.0);
   const LoopResult result = loop.run();
   EXPECT_EQ(result.tick_cpu.ticks, 11U);
   EXPECT_DOUBLE_EQ(result.tick_cpu.median, 1e-5);
@@ -112,9 +151,10 @@ TEST_F(Loop, EachControlTicksCpuTimeIsMeasuredWithTheInjectedClock) {
 
 TEST_F(Loop, ABadTreeRateOrTimeLimitIsRefused) {
   const auto work = tree("SUCCESS");
-  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 0.0, 60.0), std::invalid_argument);
-  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 30.0, 60.0), std::invalid_argument);
-  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 10.0, -1.0), std::invalid_argument);
+  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 0.0, 60.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 30.0, 60.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 10.0, -1.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(MissionLoop(runtime, *work, driver, cpu, 10.0, 60.0, 0.0), std::invalid_argument);
 }
 
 }  // namespace

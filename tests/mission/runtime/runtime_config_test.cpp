@@ -77,6 +77,7 @@ TEST(RuntimeConfig, ReorderingAnArmsJointsInItsControllerIsHarmless) {
     testing::ScriptedVehicle vehicle;
     ControlPipeline pipeline(withOverrides(assignments), vehicle.devices());
     vehicle.navigation.sample_.position << 10.0, 5.0, 8.0;
+    pipeline.startDevices(0.0);
     pipeline.start(0.0);
     TaskPrioritySolver& solver = pipeline.taskPriority().solver();
     const uvms::TaskId probe = pipeline.taskPriority().roles().probe_pose;

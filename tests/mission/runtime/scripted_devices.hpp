@@ -15,17 +15,28 @@
 
 namespace uvms::mission::testing {
 
-/// A device that reports whatever health the test sets.
+/// A device that reports whatever health the test sets; it starts ok, or
+/// stays starting for its first `updates_until_ok` updates.
 template <typename Base>
 class Scripted : public Base {
  public:
   const char* name() const noexcept override { return name_; }
-  void start(double) override { health_.state = drivers::DeviceState::kOk; }
-  void update(double now) noexcept override { health_.last_feedback = now; }
+  void start(double) override {
+    health_.state =
+        updates_until_ok > 0 ? drivers::DeviceState::kStarting : drivers::DeviceState::kOk;
+    health_.reason = updates_until_ok > 0 ? "scripted start-up" : "ok";
+  }
+  void update(double now) noexcept override {
+    health_.last_feedback = now;
+    if (health_.state == drivers::DeviceState::kStarting && --updates_until_ok <= 0) {
+      health_.state = drivers::DeviceState::kOk;
+    }
+  }
   void stop() noexcept override { health_.state = drivers::DeviceState::kOffline; }
   drivers::DeviceHealth health() const noexcept override { return health_; }
   drivers::DeviceHealth health_;
   const char* name_ = "scripted";
+  int updates_until_ok = 0;
 };
 
 /// Joints in the order the test names them, at `start`.

@@ -36,6 +36,7 @@ struct Runtime : ::testing::Test {
 
   void SetUp() override {
     vehicle.navigation.sample_.position << 10.0, 5.0, 8.0;
+    runtime.startDevices(now);
     runtime.start(now);
   }
   void tick(int ticks = 1) {

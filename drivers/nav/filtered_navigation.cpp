@@ -1,0 +1,134 @@
+#include "drivers/nav/filtered_navigation.hpp"
+
+#include <cmath>
+
+namespace uvms::drivers {
+namespace {
+
+constexpr int kPositionNorth = 0;
+constexpr int kPositionEast = 1;
+constexpr int kAttitudeDown = 8;  // dtheta about NED z: the heading error
+
+}  // namespace
+
+FilteredNavigationConfig FilteredNavigationConfig::fromConfig(const ConfigNode& node) {
+  node.expectOnly({"require", "imu_timeout"});
+  FilteredNavigationConfig config;
+  for (const ConfigNode& item : node["require"].elements()) {
+    const auto name = item.as<std::string>();
+    bool known = false;
+    std::string list;
+    for (int i = 0; i < navigation::kAidingCount; ++i) {
+      const char* source = navigation::aidingName(static_cast<navigation::Aiding>(i));
+      list += (list.empty() ? "" : ", ") + std::string(source);
+      if (name == source) {
+        config.required[static_cast<std::size_t>(i)] = true;
+        known = true;
+      }
+    }
+    if (!known) {
+      item.fail("unknown aiding source '" + name + "' (sources: " + list + ")");
+    }
+  }
+  config.imu_timeout = node.getInRange("imu_timeout", 1e-3, 10.0);
+  return config;
+}
+
+FilteredNavigation::FilteredNavigation(NavigationSensors& sensors,
+                                       const navigation::NavigationFilterConfig& filter,
+                                       const FilteredNavigationConfig& config)
+    : sensors_(sensors), config_(config), filter_(filter) {
+  health_.state = DeviceState::kOffline;
+  health_.reason = "not started";
+}
+
+FilteredNavigation::FilteredNavigation(NavigationSensors& sensors, const ConfigNode& navigation)
+    : FilteredNavigation(sensors,
+                         navigation::NavigationFilterConfig::fromConfig(navigation["filter"]),
+                         FilteredNavigationConfig::fromConfig(navigation["device"])) {}
+
+void FilteredNavigation::start(double now) {
+  sensors_.start(now);
+  imu_.clear();
+  aiding_.clear();
+  last_imu_ = now;  // the IMU timeout runs from the start
+  ready_ = false;
+  health_ = {DeviceState::kStarting, -1.0, "waiting for the navigation filter"};
+}
+
+void FilteredNavigation::stop() noexcept {
+  sensors_.stop();
+  health_ = {DeviceState::kOffline, health_.last_feedback, "stopped"};
+}
+
+void FilteredNavigation::update(double now) noexcept {
+  if (health_.state == DeviceState::kOffline) {
+    return;
+  }
+  imu_.clear();
+  sensors_.poll(now, imu_, aiding_);
+  const std::size_t n = imu_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // The aiding goes with the newest IMU sample: its stamps are then at or
+    // before the filter's newest tick, where the filter places them.
+    const bool last = i + 1 == n;
+    navigation::NavigationInput input;
+    input.imu = imu_[i];
+    input.aiding = last ? aiding_.data() : nullptr;
+    input.aiding_count = last ? aiding_.size() : 0;
+    filter_.update(input, estimate_);
+  }
+  if (n > 0) {
+    // Aiding that arrived without an IMU sample waits for the next one.
+    aiding_.clear();
+    last_imu_ = now;
+    const navigation::NavigationState& s = estimate_.state;
+    sample_.stamp = estimate_.stamp;
+    sample_.position = s.position;
+    sample_.orientation = s.orientation;
+    sample_.linear_velocity = estimate_.linear_velocity;
+    sample_.angular_velocity = estimate_.angular_velocity;
+    const auto& p = estimate_.covariance;
+    sample_.position_stddev =
+        std::sqrt(p(kPositionNorth, kPositionNorth) + p(kPositionEast, kPositionEast));
+    sample_.heading_stddev = std::sqrt(p(kAttitudeDown, kAttitudeDown));
+    sample_.missing_aiding = 0;
+    for (int a = 0; a < navigation::kAidingCount; ++a) {
+      if (estimate_.status.missing[static_cast<std::size_t>(a)]) {
+        sample_.missing_aiding |= 1u << a;
+      }
+    }
+  }
+  updateHealth(now);
+}
+
+void FilteredNavigation::updateHealth(double now) noexcept {
+  const navigation::NavigationStatus& status = estimate_.status;
+  const char* problem = nullptr;
+  if (now - last_imu_ > config_.imu_timeout) {
+    problem = "no IMU sample within its timeout";
+  } else if (!status.initialized) {
+    problem = "the filter has no attitude yet";
+  } else if (!status.valid) {
+    problem =
+        "the estimate is invalid (no attitude aiding, or the position uncertainty is "
+        "beyond its limit)";
+  }
+  if (!ready_ && problem == nullptr) {
+    for (int a = 0; a < navigation::kAidingCount; ++a) {
+      if (config_.required[static_cast<std::size_t>(a)] &&
+          !std::isfinite(status.last_accepted[static_cast<std::size_t>(a)])) {
+        problem = "a required aiding source has delivered no accepted sample yet";
+      }
+    }
+  }
+  if (problem == nullptr) {
+    ready_ = true;
+    health_ = {DeviceState::kOk, sample_.stamp, "ok"};
+    return;
+  }
+  health_.state = ready_ ? DeviceState::kFault : DeviceState::kStarting;
+  health_.reason = problem;
+}
+
+}  // namespace uvms::drivers

@@ -1,0 +1,132 @@
+#pragma once
+
+// The navigation sensors of the simulated vehicle: each measures the plant
+// at its own rate with its own error model (navigation_sensor_parameters.hpp)
+// and its sample reaches the host after the sensor's true latency, exactly
+// as the vehicle's drivers would deliver it. The controller sees nothing
+// else of the plant's motion: its pose is the navigation filter's estimate
+// over these samples (FilteredNavigation), never the truth.
+//
+//   INS   100 Hz: ImuSample (angular rate, specific force over the last IMU
+//         period, at the IMU) and AttitudeSample (sensor frame to NED);
+//   DVL     8 Hz: bottom-track velocity of the head in its frame, bottom lock
+//         only within its altitude range over a flat seabed;
+//   pressure 5 Hz: depth of the sensor;
+//   GPS     1 Hz: the antenna's position, only while it is out of the water.
+//
+// A dropout cuts a sensor's wire: what it measures meanwhile is lost.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "drivers/nav/navigation_sensors.hpp"
+#include "drivers/sim/gauss_markov.hpp"
+#include "drivers/sim/navigation_sensor_parameters.hpp"
+#include "drivers/sim/noise_stream.hpp"
+#include "libuvms/config/config_node.hpp"
+
+namespace uvms::drivers::sim {
+
+struct PlantState;
+
+/// The sensors whose wires a dropout can cut.
+enum class NavigationSensor : int { kIns = 0, kDvl, kPressure, kGps, kCount };
+inline constexpr int kNavigationSensorCount = static_cast<int>(NavigationSensor::kCount);
+
+/// What the vehicle's drivers are configured with and put into the samples
+/// they deliver, which the simulator's sensors cannot know by themselves.
+struct DriverSettings {
+  /// [s] per sensor: samples are stamped with their arrival time minus it,
+  /// as the drivers of drivers/nav stamp theirs.
+  std::array<double, kNavigationSensorCount> latency{};
+  /// [m] the one-sigma a GPS fix is reported with (the GPS driver's
+  /// fix_stddev at HDOP 1).
+  double gps_fix_stddev = 0.25;
+};
+
+/// NavigationSensors of the simulator.
+class SimNavigationSensors final : public NavigationSensors {
+ public:
+  /// Samples in flight per sensor (arrival after its latency); more are lost.
+  static constexpr std::size_t kInFlight = 8;
+
+  /// Biases, scale factors and misalignments are drawn from `seed` here.
+  SimNavigationSensors(const NavigationSensorParameters& parameters,
+                       const NavigationSensorErrors& errors, double seabed_depth,
+                       std::uint64_t seed);
+
+  /// The vehicle drivers' settings (default: latency 0, stamps at arrival).
+  void setDriverSettings(const DriverSettings& settings) noexcept { driver_ = settings; }
+
+  /// The simulator calls this after every physics step with the plant at
+  /// time `t`; `links_up[i]` false drops what sensor i measures.
+  void measure(double t, const PlantState& state,
+               const std::array<bool, kNavigationSensorCount>& links_up) noexcept;
+
+  void start(double) override {}
+  void poll(double now, ImuQueue& imu, AidingQueue& aiding) noexcept override;
+  void stop() noexcept override {}
+
+  /// Samples lost because more than kInFlight were in flight, since construction.
+  std::uint64_t overflows() const noexcept { return overflows_; }
+
+ private:
+  struct Sampler {
+    double period = 0.0;
+    double next = 0.0;
+    bool due(double t) noexcept;
+  };
+  template <class Sample>
+  struct InFlight {
+    double arrival = 0.0;
+    int sensor = 0;
+    Sample sample;
+  };
+  template <class Sample>
+  struct Wire {
+    std::array<InFlight<Sample>, kInFlight * kNavigationSensorCount> items{};
+    std::size_t size = 0;
+  };
+  template <class Sample>
+  void send(Wire<Sample>& wire, NavigationSensor sensor, double arrival,
+            const Sample& sample) noexcept;
+
+  void measureIns(double t, const PlantState& state, bool up) noexcept;
+  void measureDvl(double t, const PlantState& state, bool up) noexcept;
+  void measurePressure(double t, const PlantState& state, bool up) noexcept;
+  void measureGps(double t, const PlantState& state, bool up) noexcept;
+
+  const NavigationSensorParameters parameters_;
+  const NavigationSensorErrors errors_;
+  const double seabed_depth_;
+  DriverSettings driver_;
+
+  NoiseStream imu_noise_, attitude_noise_, dvl_noise_, pressure_noise_, gps_noise_;
+  // Constants of this run, drawn from the seed.
+  Eigen::Vector3d gyro_bias_, accel_bias_;
+  double heading_bias_ = 0.0, dvl_scale_ = 1.0, depth_bias_ = 0.0;
+  Eigen::Matrix3d dvl_rotation_;  // the true DVL mount (with its misalignment)
+  GaussMarkov roll_drift_, pitch_drift_, heading_drift_;
+
+  Sampler imu_sampler_, dvl_sampler_, pressure_sampler_, gps_sampler_;
+  // The INS integrates over its period: the previous sample's attitude and
+  // IMU velocity (NED).
+  bool has_previous_imu_ = false;
+  double previous_imu_time_ = 0.0;
+  Eigen::Matrix3d previous_rotation_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d previous_imu_velocity_ = Eigen::Vector3d::Zero();
+
+  Wire<navigation::ImuSample> imu_wire_;
+  Wire<navigation::AidingSample> aiding_wire_;
+  std::uint64_t overflows_ = 0;
+};
+
+/// "ins", "dvl", "pressure", "gps".
+const char* toString(NavigationSensor sensor) noexcept;
+
+/// The vehicle drivers' settings from the `sensors` map of a navigation.yaml
+/// root (its `ahrs` is the INS; a sensor it does not list stamps at arrival).
+DriverSettings driverSettings(const ConfigNode& navigation);
+
+}  // namespace uvms::drivers::sim
