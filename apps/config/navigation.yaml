@@ -70,6 +70,20 @@ filter:
 # Device paths, rates and latencies: ESTIMATE until read off the vehicle's
 # wiring; samples are stamped with the receive time minus `latency`.
 sensors:
+  imu:
+    # The INS's inertial output ([SCN] ins rate="100.0") as VectorNav $VNYMR
+    # (docs/navigation.md). ESTIMATE: its own port. A $VNYMR line is 122
+    # bytes, 1220 bits on an 8N1 line: 10.6 ms at 115200 baud, more than the
+    # 10 ms period, so 460800 (a rate of VectorNav's Serial Baud Rate
+    # register, VN-200 User Manual UM004 section 5.6).
+    transport: {type: serial, device: /dev/ttyIMU, baud: 460800}
+    format: vnymr
+    # ESTIMATE: 2.6 ms to send a line at 460800 baud plus half a 10 ms tick
+    # waiting for the poll that reads it.
+    latency: 0.008
+    # Attitude comes from the ahrs sentences: the unit's own yaw is magnetic,
+    # useless beside the steel structure and the docking magnet.
+    attitude: false
   dvl:
     transport: {type: serial, device: /dev/ttyDVL, baud: 115200}
     format: pd0        # EX set to instrument coordinates (docs/navigation.md)

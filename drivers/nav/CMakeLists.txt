@@ -1,5 +1,6 @@
-# uvms::nav — navigation sensor drivers: Teledyne PD0/PD6 DVLs and NMEA 0183
-# AHRS, GPS, depth and INS drivers over the byte transports (uvms::transports).
+# uvms::nav — navigation sensor drivers: a VectorNav $VNYMR IMU, Teledyne
+# PD0/PD6 DVLs and NMEA 0183 AHRS, GPS, depth and INS drivers over the byte
+# transports (uvms::transports).
 # Its own library: it needs the transports, none of the device drivers.
 uvms_library(uvms_nav ALIAS nav
   SOURCES
@@ -11,4 +12,5 @@ uvms_library(uvms_nav ALIAS nav
     dvl_driver.cpp
     nmea_nav_driver.cpp
     ins_nmea_driver.cpp
+    vnymr_imu_driver.cpp
   DEPS uvms::core uvms::transports)

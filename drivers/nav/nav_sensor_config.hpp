@@ -2,6 +2,7 @@
 
 // How each navigation sensor is connected, from the `sensors:` map of
 // apps/config/navigation.yaml:
+//   imu:   {transport: {...}, format: vnymr, latency: s, attitude: bool}
 //   dvl:   {transport: {...}, format: pd0|pd6, latency: s, beam_angle: deg}
 //   ahrs:  {transport: {...}, format: nmea, latency: s}
 //   gps:   {transport: {...}, format: nmea, latency: s,
@@ -21,7 +22,7 @@
 namespace uvms::drivers {
 
 /// The wire format a sensor speaks.
-enum class NavFormat { kPd0, kPd6, kNmea };
+enum class NavFormat { kPd0, kPd6, kNmea, kVnymr };
 
 /// One sensor's link and timing.
 struct NavSensorConfig {
@@ -30,6 +31,14 @@ struct NavSensorConfig {
   /// [s] from the measurement to its arrival at the host; samples are
   /// stamped with the receive time minus this.
   double latency = 0.0;
+};
+
+struct ImuDriverConfig {
+  NavSensorConfig link;
+  /// Whether the unit's own yaw, pitch and roll are queued as attitude
+  /// aiding (false when another sensor provides attitude, or when a
+  /// magnetic yaw cannot be trusted).
+  bool attitude = true;
 };
 
 struct DvlDriverConfig {
@@ -55,6 +64,7 @@ struct NmeaDriverConfig {
 
 /// All sensors; absent ones are not connected.
 struct NavSensorsConfig {
+  std::optional<ImuDriverConfig> imu;
   std::optional<DvlDriverConfig> dvl;
   std::optional<NmeaDriverConfig> ahrs;
   std::optional<NmeaDriverConfig> gps;

@@ -136,6 +136,8 @@ Clock clockOf(double utc_seconds) noexcept {
 }  // namespace
 
 NmeaKind nmeaKind(const NmeaSentence& s) noexcept {
+  if (s.address == "VNYMR" || (s.address == "VNRRG" && s.field_count > 0 && s.fields[0] == "27"))
+    return NmeaKind::kVnymr;
   if (s.address == "PASHR")
     return NmeaKind::kPashr;
   if (s.address == "PRDID")
@@ -281,6 +283,25 @@ NmeaDecode decodePsxn24(const NmeaSentence& s, NmeaRates& out) noexcept {
   return NmeaDecode::kOk;
 }
 
+NmeaDecode decodeVnymr(const NmeaSentence& s, NmeaVnymr& out) noexcept {
+  // A register read answers with the register number first.
+  const std::size_t first = s.address == "VNRRG" ? 1 : 0;
+  if (nmeaKind(s) != NmeaKind::kVnymr || s.field_count != first + 12)
+    return NmeaDecode::kMalformed;
+  const auto* f = s.fields.data() + first;
+  if (!number(f[0], out.yaw_deg) || !number(f[1], out.pitch_deg) || !number(f[2], out.roll_deg))
+    return NmeaDecode::kMalformed;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!number(f[3 + i], out.magnetic[i]) || !number(f[6 + i], out.acceleration[i]) ||
+        !number(f[9 + i], out.angular_rate[i])) {
+      return NmeaDecode::kMalformed;
+    }
+  }
+  const bool ok = std::abs(out.yaw_deg) <= 360.0 && std::abs(out.pitch_deg) <= 90.0 &&
+                  std::abs(out.roll_deg) <= 180.0;
+  return ok ? NmeaDecode::kOk : NmeaDecode::kMalformed;
+}
+
 NmeaDecode decodeAttitude(const NmeaSentence& s, NmeaAttitude& out) noexcept {
   switch (nmeaKind(s)) {
     case NmeaKind::kPashr:
@@ -347,6 +368,20 @@ std::size_t encodePashr(char* b, std::size_t n, double utc_seconds,
 std::size_t encodePrdid(char* b, std::size_t n, const NmeaAttitude& m) noexcept {
   return finish(
       b, n, std::snprintf(b, n, "$PRDID,%+.2f,%+.2f,%.2f", m.pitch_deg, m.roll_deg, m.heading_deg));
+}
+
+std::size_t encodeVnymr(char* b, std::size_t n, const NmeaVnymr& m) noexcept {
+  const double yaw = std::remainder(m.yaw_deg, 360.0);
+  const auto& g = m.magnetic;
+  const auto& a = m.acceleration;
+  const auto& w = m.angular_rate;
+  return finish(
+      b, n,
+      std::snprintf(b, n,
+                    "$VNYMR,%+08.3f,%+08.3f,%+08.3f,%+08.4f,%+08.4f,%+08.4f,%+07.3f,%+07.3f,"
+                    "%+07.3f,%+010.6f,%+010.6f,%+010.6f",
+                    yaw, m.pitch_deg, m.roll_deg, g[0], g[1], g[2], a[0], a[1], a[2], w[0], w[1],
+                    w[2]));
 }
 
 }  // namespace uvms::drivers

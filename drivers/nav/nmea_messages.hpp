@@ -14,10 +14,23 @@
 //   $PRDID,pitch,roll,heading               RDI attitude [deg]
 //   $PSXN,23,roll,pitch,heading,heave       Kongsberg Seapath attitude [deg, m]
 //   $PSXN,24,roll_rate,pitch_rate,yaw_rate,vertical_velocity  [deg/s, m/s down]
+//   $VNYMR,yaw,pitch,roll,mag_x,mag_y,mag_z,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z
+//                                          VectorNav [deg, gauss, m/s^2, rad/s]
 // Angles are degrees on the wire; roll positive starboard down, pitch
 // positive bow up, heading clockwise from north (the body frame's x
 // forward, y starboard, z down).
+//
+// $VNYMR is VectorNav's ASCII asynchronous output of register 27 ("Yaw,
+// Pitch, Roll, Magnetic, Acceleration, and Angular Rates"; VN-100 User
+// Manual UM001, rev. 2.22, section 7.2.3); a read of that register answers
+// `$VNRRG,27,` and the same twelve fields, decoded alike. NMEA framing and
+// checksum (the manual's example responses check with the XOR checksum).
+// Yaw, pitch, roll are the 3-2-1 Euler angles of the sensor frame in NED
+// (section 7.2.1), the composition of attitudeFromNmea. The acceleration is
+// the specific force, our ImuSample convention: the manual's example, nearly
+// level (pitch 0.023, roll -1.953 deg), reads (+0.005, +0.344, -9.758) m/s^2.
 
+#include <array>
 #include <cstddef>
 #include <string_view>
 
@@ -27,7 +40,19 @@ namespace uvms::drivers {
 
 /// The sentence kinds we decode (by the address's last three letters, or
 /// the proprietary address).
-enum class NmeaKind { kUnknown, kHdt, kGga, kRmc, kDpt, kXdr, kPashr, kPrdid, kPsxn23, kPsxn24 };
+enum class NmeaKind {
+  kUnknown,
+  kHdt,
+  kGga,
+  kRmc,
+  kDpt,
+  kXdr,
+  kPashr,
+  kPrdid,
+  kPsxn23,
+  kPsxn24,
+  kVnymr
+};
 NmeaKind nmeaKind(const NmeaSentence& sentence) noexcept;
 
 /// Outcome of decoding one sentence.
@@ -78,6 +103,17 @@ struct NmeaRates {
   double vertical_velocity = 0.0;  ///< [m/s] positive down
 };
 
+/// VectorNav's attitude and compensated inertial measurements ($VNYMR),
+/// all in the sensor frame.
+struct NmeaVnymr {
+  double yaw_deg = 0.0;
+  double pitch_deg = 0.0;
+  double roll_deg = 0.0;
+  std::array<double, 3> magnetic{};      ///< [gauss]
+  std::array<double, 3> acceleration{};  ///< [m/s^2] specific force (z reads -g at rest)
+  std::array<double, 3> angular_rate{};  ///< [rad/s]
+};
+
 /// Decoders: kMalformed when a field is missing or not a number where one
 /// is required; kNoFix for GGA quality 0 and RMC status V.
 [[nodiscard]] NmeaDecode decodeHdt(const NmeaSentence& s, NmeaHeading& out) noexcept;
@@ -89,6 +125,9 @@ struct NmeaRates {
 [[nodiscard]] NmeaDecode decodePrdid(const NmeaSentence& s, NmeaAttitude& out) noexcept;
 [[nodiscard]] NmeaDecode decodePsxn23(const NmeaSentence& s, NmeaAttitude& out) noexcept;
 [[nodiscard]] NmeaDecode decodePsxn24(const NmeaSentence& s, NmeaRates& out) noexcept;
+/// $VNYMR (exactly twelve fields) or $VNRRG,27; |yaw| <= 360, |pitch| <= 90,
+/// |roll| <= 180.
+[[nodiscard]] NmeaDecode decodeVnymr(const NmeaSentence& s, NmeaVnymr& out) noexcept;
 /// Any of the attitude sentences ($PASHR, $PRDID, $PSXN,23); kMalformed
 /// for other kinds.
 [[nodiscard]] NmeaDecode decodeAttitude(const NmeaSentence& s, NmeaAttitude& out) noexcept;
@@ -108,5 +147,8 @@ std::size_t encodeXdrPressure(char* buffer, std::size_t capacity, std::string_vi
 std::size_t encodePashr(char* buffer, std::size_t capacity, double utc_seconds,
                         const NmeaAttitude& m) noexcept;
 std::size_t encodePrdid(char* buffer, std::size_t capacity, const NmeaAttitude& m) noexcept;
+/// In the field widths a VN-100 writes (%+08.3f angles with yaw in
+/// [-180, 180], %+08.4f magnetic, %+07.3f acceleration, %+010.6f rates).
+std::size_t encodeVnymr(char* buffer, std::size_t capacity, const NmeaVnymr& m) noexcept;
 
 }  // namespace uvms::drivers

@@ -101,6 +101,7 @@ void NmeaNavDriver::handle(const NmeaSentence& s, double stamp, AidingQueue& out
     }
     case NmeaKind::kRmc:
     case NmeaKind::kPsxn24:
+    case NmeaKind::kVnymr:  // the IMU's stream (VnymrImuDriver)
     case NmeaKind::kUnknown:
       ++stats_.ignored;
       return;

@@ -118,6 +118,20 @@ void printSentence(const NmeaSentence& s) {
           m.roll_rate_deg_s, m.pitch_rate_deg_s, m.yaw_rate_deg_s, m.vertical_velocity);
       return;
     }
+    case NmeaKind::kVnymr: {
+      NmeaVnymr m;
+      if (const auto r = decodeVnymr(s, m); r != NmeaDecode::kOk)
+        return fail(r);
+      const auto& g = m.magnetic;
+      const auto& a = m.acceleration;
+      const auto& w = m.angular_rate;
+      std::printf(
+          "{\"kind\": \"vnymr\", \"yaw\": %.17g, \"pitch\": %.17g, \"roll\": %.17g, "
+          "\"magnetic\": [%.17g, %.17g, %.17g], \"acceleration\": [%.17g, %.17g, %.17g], "
+          "\"angular_rate\": [%.17g, %.17g, %.17g]}\n",
+          m.yaw_deg, m.pitch_deg, m.roll_deg, g[0], g[1], g[2], a[0], a[1], a[2], w[0], w[1], w[2]);
+      return;
+    }
     case NmeaKind::kUnknown:
       std::printf("{\"kind\": \"unknown\"}\n");
       return;

@@ -12,7 +12,10 @@ TEST(NavSensorsConfig, LoadsTheVehicleFile) {
   const ConfigNode root =
       ConfigNode::loadFile(std::string(UVMS_SOURCE_DIR) + "/apps/config/navigation.yaml");
   const NavSensorsConfig c = NavSensorsConfig::fromConfig(root["sensors"]);
-  ASSERT_TRUE(c.dvl && c.ahrs && c.gps && c.depth);
+  ASSERT_TRUE(c.imu && c.dvl && c.ahrs && c.gps && c.depth);
+  EXPECT_EQ(c.imu->link.format, NavFormat::kVnymr);
+  EXPECT_EQ(c.imu->link.transport.baud, 460800);
+  EXPECT_FALSE(c.imu->attitude);
   EXPECT_EQ(c.dvl->link.format, NavFormat::kPd0);
   EXPECT_DOUBLE_EQ(c.dvl->beam_angle_deg, 25.0);
   EXPECT_EQ(c.gps->link.transport.type, ByteTransportConfig::Type::kSerial);
@@ -38,6 +41,14 @@ TEST(NavSensorsConfig, RejectsBadEntries) {
   expectError("ahrs: {" + udp + ", format: nmea}", "latency");
   expectError("gps: {" + udp + ", format: nmea, latency: 0.1, fix_stddev: 1}", "origin");
   expectError("usbl: {}", "usbl");
+  expectError("imu: {" + udp + ", format: nmea, latency: 0.01, attitude: true}", "expected vnymr");
+  expectError("imu: {" + udp + ", format: vnymr, latency: 0.01}", "attitude");
+  expectError("imu: {" + udp + ", format: vnymr, latency: 0.01, attitude: 2}", "true or false");
+  const NavSensorsConfig imu = NavSensorsConfig::fromConfig(ConfigNode::parse(
+      "imu: {" + udp + ", format: vnymr, latency: 0.01, attitude: true}", "s.yaml"));
+  ASSERT_TRUE(imu.imu);
+  EXPECT_TRUE(imu.imu->attitude);
+  EXPECT_DOUBLE_EQ(imu.imu->link.latency, 0.01);
   expectError(
       "ins: {" + udp + ", format: nmea, latency: 0.1, origin: {latitude: 41, longitude: 2}}",
       "timeout");

@@ -153,5 +153,79 @@ TEST(NmeaMessages, RejectsMalformedFieldsAndReportsNoFix) {
             NmeaDecode::kMalformed);
 }
 
+// VN-100 User Manual UM001 rev. 2.22, section 7.2.3: the example response
+// to a read of register 27 (the fields $VNYMR carries), its checksum as
+// printed there.
+constexpr const char* kManualRegister27 =
+    "$VNRRG,27,+006.380,+000.023,-001.953,+1.0640,-0.2531,+3.0614,+00.005,+00.344,-09.758,"
+    "-0.001222,-0.000450,-0.001218*4F\r\n";
+// A VN-100's own $VNYMR line, as captured in robotika/osgar's
+// osgar/drivers/test_imu.py.
+constexpr const char* kCapturedVnymr =
+    "$VNYMR,-095.878,+008.933,-009.419,+00.1785,+00.1474,+00.5479,+00.252,-03.706,-03.874,"
+    "-01.012502,-00.234810,+00.247165*66\r\n";
+
+TEST(NmeaMessages, DecodesTheVectorNavManualsRegister27Example) {
+  NmeaFramer framer;
+  const NmeaSentence s = parse(kManualRegister27, framer);
+  ASSERT_EQ(nmeaKind(s), NmeaKind::kVnymr);
+  NmeaVnymr m;
+  ASSERT_EQ(decodeVnymr(s, m), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(m.yaw_deg, 6.380);
+  EXPECT_DOUBLE_EQ(m.pitch_deg, 0.023);
+  EXPECT_DOUBLE_EQ(m.roll_deg, -1.953);
+  EXPECT_DOUBLE_EQ(m.magnetic[0], 1.0640);
+  EXPECT_DOUBLE_EQ(m.magnetic[2], 3.0614);
+  EXPECT_DOUBLE_EQ(m.acceleration[1], 0.344);
+  EXPECT_DOUBLE_EQ(m.acceleration[2], -9.758);
+  EXPECT_DOUBLE_EQ(m.angular_rate[0], -0.001222);
+  EXPECT_DOUBLE_EQ(m.angular_rate[2], -0.001218);
+}
+
+TEST(NmeaMessages, EncodesVnymrInTheUnitsOwnFieldWidths) {
+  NmeaFramer framer;
+  NmeaVnymr m;
+  ASSERT_EQ(decodeVnymr(parse(kCapturedVnymr, framer), m), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(m.yaw_deg, -95.878);
+  EXPECT_DOUBLE_EQ(m.roll_deg, -9.419);
+  EXPECT_DOUBLE_EQ(m.acceleration[0], 0.252);
+  EXPECT_DOUBLE_EQ(m.angular_rate[0], -1.012502);
+  // Written back, the line is the unit's to the byte (checksum included).
+  std::array<char, 160> buffer{};
+  const std::size_t n = encodeVnymr(buffer.data(), buffer.size(), m);
+  EXPECT_EQ(std::string(buffer.data(), n), kCapturedVnymr);
+  // Yaw is written in [-180, 180].
+  m.yaw_deg = 270.0;
+  const std::size_t k = encodeVnymr(buffer.data(), buffer.size(), m);
+  NmeaVnymr back;
+  ASSERT_EQ(decodeVnymr(parse(std::string(buffer.data(), k), framer), back), NmeaDecode::kOk);
+  EXPECT_DOUBLE_EQ(back.yaw_deg, -90.0);
+  EXPECT_EQ(encodeVnymr(buffer.data(), 60, m), 0u);
+}
+
+TEST(NmeaMessages, RejectsMalformedVnymr) {
+  NmeaFramer framer;
+  const auto line = [](const std::string& body) {
+    char tail[8];
+    std::snprintf(tail, sizeof(tail), "*%02X\r\n", nmeaChecksum(body));
+    return "$" + body + tail;
+  };
+  const std::string ok = "+010.000,+001.000,-002.000,+0.1,+0.2,+0.3,+0.1,+0.2,-9.8,0.01,0.02,0.03";
+  NmeaVnymr m;
+  EXPECT_EQ(decodeVnymr(parse(line("VNYMR," + ok), framer), m), NmeaDecode::kOk);
+  EXPECT_EQ(decodeVnymr(parse(line("VNYMR," + ok + ",1"), framer), m), NmeaDecode::kMalformed);
+  EXPECT_EQ(decodeVnymr(parse(line("VNYMR,+010.000,+001.000"), framer), m), NmeaDecode::kMalformed);
+  EXPECT_EQ(decodeVnymr(parse(line("VNYMR,+010.000,+091.000" + ok.substr(17)), framer), m),
+            NmeaDecode::kMalformed);
+  EXPECT_EQ(decodeVnymr(parse(line("VNYMR,nan" + ok.substr(8)), framer), m),
+            NmeaDecode::kMalformed);
+  EXPECT_EQ(decodeVnymr(parse(line("VNYMR," + ok.substr(0, ok.size() - 4) + "0x03"), framer), m),
+            NmeaDecode::kMalformed);
+  // Another register's reply (the manual's section 7.2.1 example) is not one.
+  const NmeaSentence ypr = parse("$VNRRG,8,+006.271,+000.031,-002.000*66\r\n", framer);
+  EXPECT_EQ(nmeaKind(ypr), NmeaKind::kUnknown);
+  EXPECT_EQ(decodeVnymr(ypr, m), NmeaDecode::kMalformed);
+}
+
 }  // namespace
 }  // namespace uvms::drivers
