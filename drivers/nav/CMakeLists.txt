@@ -1,12 +1,13 @@
 # uvms::nav — navigation sensor drivers: a VectorNav $VNYMR IMU, Teledyne
 # PD0/PD6 DVLs and NMEA 0183 AHRS, GPS, depth and INS drivers over the byte
-# transports (uvms::transports).
+# transports (uvms::transports), and a PD0 encoder (recordings, tests).
 # Its own library: it needs the transports, none of the device drivers.
 uvms_library(uvms_nav ALIAS nav
   SOURCES
     nmea_framer.cpp
     nmea_messages.cpp
     pd0.cpp
+    pd0_encoder.cpp
     pd6.cpp
     nav_sensor_config.cpp
     dvl_driver.cpp

@@ -10,7 +10,7 @@
 #include "drivers/nav/nmea_framer.hpp"
 #include "drivers/nav/pd0.hpp"
 #include "libuvms/navigation/navigation_filter.hpp"
-#include "tests/drivers/nav/pd0_writer.hpp"
+#include "tests/drivers/nav/pd0_test_ensemble.hpp"
 #include "tests/libuvms/navigation/simulated_dive.hpp"
 
 namespace {
@@ -86,7 +86,8 @@ void BM_TickWithLateDvl(benchmark::State& state) {
 BENCHMARK(BM_TickWithLateDvl);
 
 void BM_Pd0Ensemble(benchmark::State& state) {
-  const std::vector<std::uint8_t> bytes = uvms::drivers::testing::writePd0({});
+  const std::vector<std::uint8_t> bytes =
+      uvms::drivers::testing::encoded(uvms::drivers::testing::testEnsemble());
   uvms::drivers::Pd0Framer framer;
   uvms::drivers::Pd0Ensemble e;
   for (auto _ : state) {

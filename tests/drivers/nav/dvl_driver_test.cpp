@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/drivers/nav/pd0_writer.hpp"
+#include "tests/drivers/nav/pd0_test_ensemble.hpp"
 #include "tests/drivers/serial/memory_transport.hpp"
 #include "tests/support/allocation_counter.hpp"
 
@@ -23,7 +23,7 @@ TEST(DvlDriver, TurnsEnsemblesIntoStampedSamples) {
   ManualClock clock(100.0);
   DvlDriver driver(transport, clock, config(NavFormat::kPd0));
   AidingQueue queue;
-  pipe.push(testing::writePd0(testing::Pd0Fields{}));
+  pipe.push(testing::encoded(testing::testEnsemble()));
   driver.poll(queue);
   ASSERT_EQ(queue.size(), 1u);
   const auto& s = std::get<navigation::DvlSample>(queue[0]);
@@ -40,16 +40,16 @@ TEST(DvlDriver, ReportsLostBottomAndRefusesEarthCoordinates) {
   ManualClock clock(0.0);
   DvlDriver driver(transport, clock, config(NavFormat::kPd0));
   AidingQueue queue;
-  testing::Pd0Fields lost;
-  lost.velocity_mm_s = {-32768, -32768, -32768, -32768};
-  lost.range_cm = {0, 0, 0, 0};
-  testing::Pd0Fields earth;
-  earth.coordinate_transform = 0x1F;
-  testing::Pd0Fields other_angle;
-  other_angle.beam_angle = 30;
-  pipe.push(testing::writePd0(lost));
-  pipe.push(testing::writePd0(earth));
-  pipe.push(testing::writePd0(other_angle));
+  Pd0Ensemble lost = testing::testEnsemble();
+  lost.bottom.valid = {false, false, false, false};
+  lost.bottom.range = {0, 0, 0, 0};
+  Pd0Ensemble earth = testing::testEnsemble();
+  earth.fixed.coordinate_transform = 0x1F;
+  Pd0Ensemble other_angle = testing::testEnsemble();
+  other_angle.fixed.beam_angle_deg = 30.0;
+  pipe.push(testing::encoded(lost));
+  pipe.push(testing::encoded(earth));
+  pipe.push(testing::encoded(other_angle));
   driver.poll(queue);
   ASSERT_EQ(queue.size(), 2u);
   EXPECT_FALSE(std::get<navigation::DvlSample>(queue[0]).bottom_lock);
@@ -81,7 +81,7 @@ TEST(DvlDriver, PollAllocatesNothing) {
   DvlDriver driver(transport, clock, config(NavFormat::kPd0));
   AidingQueue queue;
   for (int i = 0; i < 5; ++i)
-    pipe.push(testing::writePd0(testing::Pd0Fields{}));
+    pipe.push(testing::encoded(testing::testEnsemble()));
   const ::uvms::testing::AllocationCounter counter;
   driver.poll(queue);
   EXPECT_EQ(counter.count(), 0u);

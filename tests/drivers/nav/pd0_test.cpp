@@ -5,17 +5,30 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/drivers/nav/pd0_writer.hpp"
+#include "tests/drivers/nav/pd0_test_ensemble.hpp"
 #include "tests/support/allocation_counter.hpp"
 
 namespace uvms::drivers {
 namespace {
 
-using testing::Pd0Fields;
-using testing::writePd0;
+using testing::encoded;
+using testing::testEnsemble;
+
+void putU16(std::vector<std::uint8_t>& b, std::size_t at, std::uint16_t v) {
+  b[at] = static_cast<std::uint8_t>(v & 0xFF);
+  b[at + 1] = static_cast<std::uint8_t>(v >> 8);
+}
+
+// Fixes up the checksum after a test edited the first `length` bytes.
+void checksum(std::vector<std::uint8_t>& b, std::size_t length) {
+  std::uint16_t sum = 0;
+  for (std::size_t i = 0; i < length; ++i)
+    sum = static_cast<std::uint16_t>(sum + b[i]);
+  putU16(b, length, sum);
+}
 
 TEST(Pd0, DecodesLeadersAndBottomTrack) {
-  const std::vector<std::uint8_t> bytes = writePd0(Pd0Fields{});
+  const std::vector<std::uint8_t> bytes = encoded(testEnsemble());
   Pd0Ensemble e;
   Pd0Reject reason{};
   ASSERT_TRUE(decodePd0(bytes.data(), bytes.size(), e, reason));
@@ -43,11 +56,10 @@ TEST(Pd0, DecodesLeadersAndBottomTrack) {
 }
 
 TEST(Pd0, MarksBadVelocitiesAndSkipsUnknownTypesByOffset) {
-  Pd0Fields f;
-  f.velocity_mm_s[2] = -32768;
-  f.extra_type = true;
-  f.coordinate_transform = 0x1F;  // earth
-  const std::vector<std::uint8_t> bytes = writePd0(f);
+  Pd0Ensemble f = testEnsemble();
+  f.bottom.valid[2] = false;
+  f.fixed.coordinate_transform = 0x1F;  // earth
+  const std::vector<std::uint8_t> bytes = encoded(f, true);
   Pd0Ensemble e;
   Pd0Reject reason{};
   ASSERT_TRUE(decodePd0(bytes.data(), bytes.size(), e, reason));
@@ -61,45 +73,39 @@ TEST(Pd0, MarksBadVelocitiesAndSkipsUnknownTypesByOffset) {
 TEST(Pd0, RejectsBadChecksumOffsetsAndTruncatedTypes) {
   Pd0Ensemble e;
   Pd0Reject reason{};
-  std::vector<std::uint8_t> bytes = writePd0(Pd0Fields{});
+  std::vector<std::uint8_t> bytes = encoded(testEnsemble());
   bytes[40] ^= 0x01;
   EXPECT_FALSE(decodePd0(bytes.data(), bytes.size(), e, reason));
   EXPECT_EQ(reason, Pd0Reject::kBadChecksum);
 
   // An offset beyond the ensemble (checksum fixed up to match).
-  bytes = writePd0(Pd0Fields{});
+  bytes = encoded(testEnsemble());
   const std::size_t length = bytes.size() - 2;
-  testing::putU16(bytes, 10, static_cast<std::uint16_t>(length + 10));
-  std::uint16_t sum = 0;
-  for (std::size_t i = 0; i < length; ++i)
-    sum = static_cast<std::uint16_t>(sum + bytes[i]);
-  testing::putU16(bytes, length, sum);
+  putU16(bytes, 10, static_cast<std::uint16_t>(length + 10));
+  checksum(bytes, length);
   EXPECT_FALSE(decodePd0(bytes.data(), bytes.size(), e, reason));
   EXPECT_EQ(reason, Pd0Reject::kBadOffsets);
 
   // Bottom track cut to 20 bytes: its fields are not all there.
-  bytes = writePd0(Pd0Fields{});
+  bytes = encoded(testEnsemble());
   const std::size_t bottom = bytes[10] | (bytes[11] << 8);
   bytes.resize(bottom + 20 + 2);
-  testing::putU16(bytes, 2, static_cast<std::uint16_t>(bottom + 20));
-  sum = 0;
-  for (std::size_t i = 0; i < bottom + 20; ++i)
-    sum = static_cast<std::uint16_t>(sum + bytes[i]);
-  testing::putU16(bytes, bottom + 20, sum);
+  putU16(bytes, 2, static_cast<std::uint16_t>(bottom + 20));
+  checksum(bytes, bottom + 20);
   EXPECT_FALSE(decodePd0(bytes.data(), bytes.size(), e, reason));
   EXPECT_EQ(reason, Pd0Reject::kTruncatedType);
 }
 
 TEST(Pd0Framer, ReassemblesChunksAndResynchronizesAfterGarbage) {
   std::vector<std::uint8_t> stream{0x01, 0x7F, 0x02, 0x7F, 0x7F, 0xFF};  // garbage, a false start
-  const std::vector<std::uint8_t> first = writePd0(Pd0Fields{});
-  Pd0Fields f2;
-  f2.ensemble = 43;
-  std::vector<std::uint8_t> corrupt = writePd0(f2);
+  const std::vector<std::uint8_t> first = encoded(testEnsemble());
+  Pd0Ensemble f2 = testEnsemble();
+  f2.variable.ensemble_number = 43;
+  std::vector<std::uint8_t> corrupt = encoded(f2);
   corrupt[30] ^= 0x10;
-  Pd0Fields f3;
-  f3.ensemble = 44;
-  const std::vector<std::uint8_t> third = writePd0(f3);
+  Pd0Ensemble f3 = testEnsemble();
+  f3.variable.ensemble_number = 44;
+  const std::vector<std::uint8_t> third = encoded(f3);
   stream.insert(stream.end(), first.begin(), first.end());
   stream.insert(stream.end(), corrupt.begin(), corrupt.end());
   stream.insert(stream.end(), third.begin(), third.end());
@@ -136,9 +142,9 @@ TEST(Pd0Framer, FindsEveryEnsembleInRandomBytes) {
     for (std::size_t i = 0; i < garbage; ++i) {
       stream.push_back(rng() % 4 == 0 ? 0x7F : static_cast<std::uint8_t>(rng()));
     }
-    Pd0Fields f;
-    f.ensemble = k;
-    const std::vector<std::uint8_t> e = writePd0(f);
+    Pd0Ensemble f = testEnsemble();
+    f.variable.ensemble_number = k;
+    const std::vector<std::uint8_t> e = encoded(f);
     stream.insert(stream.end(), e.begin(), e.end());
     expected.push_back(k);
   }
@@ -160,7 +166,7 @@ TEST(Pd0Framer, FindsEveryEnsembleInRandomBytes) {
 }
 
 TEST(Pd0Framer, DecodesWithoutAllocating) {
-  const std::vector<std::uint8_t> bytes = writePd0(Pd0Fields{});
+  const std::vector<std::uint8_t> bytes = encoded(testEnsemble());
   Pd0Framer framer;
   Pd0Ensemble e;
   const ::uvms::testing::AllocationCounter counter;
