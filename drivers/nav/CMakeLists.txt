@@ -1,6 +1,7 @@
 # uvms::nav — navigation sensor drivers: a VectorNav $VNYMR IMU, Teledyne
 # PD0/PD6 DVLs and NMEA 0183 AHRS, GPS, depth and INS drivers over the byte
-# transports (uvms::transports), and a PD0 encoder (recordings, tests).
+# transports (uvms::transports), the suite of them behind NavigationSensors,
+# and navigation recordings (their writer, reader and sample recorder).
 # Its own library: it needs the transports, none of the device drivers.
 uvms_library(uvms_nav ALIAS nav
   SOURCES
@@ -14,4 +15,6 @@ uvms_library(uvms_nav ALIAS nav
     nmea_nav_driver.cpp
     ins_nmea_driver.cpp
     vnymr_imu_driver.cpp
+    nav_stream.cpp
+    nav_sensor_suite.cpp
   DEPS uvms::core uvms::transports)

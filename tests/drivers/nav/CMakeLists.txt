@@ -8,3 +8,5 @@ uvms_gtest(nav_sensor_config_test SOURCES nav_sensor_config_test.cpp DEPS uvms::
 uvms_gtest(ins_nmea_driver_test SOURCES ins_nmea_driver_test.cpp DEPS uvms::nav)
 uvms_gtest(pd0_encoder_test SOURCES pd0_encoder_test.cpp DEPS uvms::nav)
 uvms_gtest(vnymr_imu_driver_test SOURCES vnymr_imu_driver_test.cpp DEPS uvms::nav)
+uvms_gtest(nav_stream_test SOURCES nav_stream_test.cpp DEPS uvms::nav)
+uvms_gtest(nav_sensor_suite_test SOURCES nav_sensor_suite_test.cpp DEPS uvms::nav)

@@ -1,0 +1,174 @@
+#include "drivers/nav/nav_sensor_suite.hpp"
+
+namespace uvms::drivers {
+
+namespace {
+
+constexpr std::array<const char*, kNmeaRejectCount> kNmeaRejects{
+    "no_checksum", "bad_checksum", "too_long", "too_many_fields", "garbage"};
+constexpr std::array<const char*, kPd0RejectCount> kPd0Rejects{
+    "bad_length", "bad_checksum", "bad_offsets", "truncated_type", "garbage_bytes"};
+constexpr std::array<const char*, kPd6RejectCount> kPd6Rejects{"malformed", "too_long", "garbage"};
+
+// The link settings of the stream's sensor, or nullptr when it has none.
+const NavSensorConfig* linkOf(const NavSensorsConfig& c, NavStream stream) noexcept {
+  switch (stream) {
+    case NavStream::kImu:
+      return c.imu ? &c.imu->link : nullptr;
+    case NavStream::kDvl:
+      return c.dvl ? &c.dvl->link : nullptr;
+    case NavStream::kAhrs:
+      return c.ahrs ? &c.ahrs->link : nullptr;
+    case NavStream::kGps:
+      return c.gps ? &c.gps->link : nullptr;
+    case NavStream::kDepth:
+      return c.depth ? &c.depth->link : nullptr;
+    case NavStream::kCount:
+      break;
+  }
+  return nullptr;
+}
+
+void addFramer(const NmeaFramer& framer, NavCounters& out) noexcept {
+  out.add("sentences", framer.sentences());
+  for (int i = 0; i < kNmeaRejectCount; ++i)
+    out.add(kNmeaRejects[i], framer.rejects()[i]);
+}
+
+void addNmea(const NmeaNavDriver& driver, NavCounters& out) noexcept {
+  const NmeaDriverStats& s = driver.stats();
+  out.add("samples", s.samples);
+  out.add("malformed", s.malformed);
+  out.add("no_fix", s.no_fix);
+  out.add("ignored", s.ignored);
+  addFramer(driver.framer(), out);
+}
+
+}  // namespace
+
+NavSensorSuite::NavSensorSuite(const NavSensorsConfig& config, const Clock& clock,
+                               TransportOpener open)
+    : config_(config), open_(std::move(open)) {
+  const auto link = [this](NavStream s) -> Link& { return links_[static_cast<int>(s)]; };
+  if (config_.imu)
+    imu_.emplace(link(NavStream::kImu), clock, *config_.imu);
+  if (config_.dvl)
+    dvl_.emplace(link(NavStream::kDvl), clock, *config_.dvl);
+  if (config_.ahrs)
+    ahrs_.emplace(link(NavStream::kAhrs), clock, *config_.ahrs);
+  if (config_.gps)
+    gps_.emplace(link(NavStream::kGps), clock, *config_.gps);
+  if (config_.depth)
+    depth_.emplace(link(NavStream::kDepth), clock, *config_.depth);
+}
+
+void NavSensorSuite::start(double) {
+  try {
+    for (int i = 0; i < kNavStreamCount; ++i) {
+      if (const NavSensorConfig* c = linkOf(config_, static_cast<NavStream>(i)))
+        links_[i].opened = open_(c->transport);
+    }
+  } catch (...) {
+    stop();
+    throw;
+  }
+}
+
+void NavSensorSuite::poll(double, ImuQueue& imu, AidingQueue& aiding) noexcept {
+  if (imu_)
+    imu_->poll(imu, aiding);
+  if (dvl_)
+    dvl_->poll(aiding);
+  for (auto* driver : {&ahrs_, &gps_, &depth_}) {
+    if (*driver)
+      (*driver)->poll(aiding);
+  }
+}
+
+void NavSensorSuite::stop() noexcept {
+  for (Link& link : links_)
+    link.opened.reset();
+}
+
+void NavSensorSuite::consume(NavStream stream, const std::uint8_t* data, std::size_t size,
+                             double receive_time, ImuQueue& imu, AidingQueue& aiding) noexcept {
+  const int index = static_cast<int>(stream);
+  if (index < 0 || index >= kNavStreamCount)
+    return;
+  if (!configured(stream)) {
+    ++unrouted_[index];
+    return;
+  }
+  switch (stream) {
+    case NavStream::kImu:
+      imu_->consume(data, size, receive_time, imu, aiding);
+      return;
+    case NavStream::kDvl:
+      dvl_->consume(data, size, receive_time, aiding);
+      return;
+    case NavStream::kAhrs:
+      ahrs_->consume(data, size, receive_time, aiding);
+      return;
+    case NavStream::kGps:
+      gps_->consume(data, size, receive_time, aiding);
+      return;
+    case NavStream::kDepth:
+      depth_->consume(data, size, receive_time, aiding);
+      return;
+    case NavStream::kCount:
+      return;
+  }
+}
+
+bool NavSensorSuite::configured(NavStream stream) const noexcept {
+  return linkOf(config_, stream) != nullptr;
+}
+
+NavCounters NavSensorSuite::counters(NavStream stream) const noexcept {
+  NavCounters out;
+  const int index = static_cast<int>(stream);
+  if (index < 0 || index >= kNavStreamCount)
+    return out;
+  if (!configured(stream)) {
+    out.add("unrouted", unrouted_[index]);
+    return out;
+  }
+  switch (stream) {
+    case NavStream::kImu:
+      out.add("samples", imu_->stats().samples);
+      out.add("malformed", imu_->stats().malformed);
+      out.add("ignored", imu_->stats().ignored);
+      addFramer(imu_->framer(), out);
+      break;
+    case NavStream::kDvl: {
+      const DvlDriverStats& s = dvl_->stats();
+      out.add("samples", s.samples);
+      out.add("no_bottom_track", s.no_bottom_track);
+      out.add("unsupported_coordinates", s.unsupported_coordinates);
+      out.add("beam_angle_mismatch", s.beam_angle_mismatch);
+      if (config_.dvl->link.format == NavFormat::kPd6) {
+        for (int i = 0; i < kPd6RejectCount; ++i)
+          out.add(kPd6Rejects[i], dvl_->pd6().rejects()[i]);
+      } else {
+        out.add("ensembles", dvl_->pd0().ensembles());
+        for (int i = 0; i < kPd0RejectCount; ++i)
+          out.add(kPd0Rejects[i], dvl_->pd0().rejects()[i]);
+      }
+      break;
+    }
+    case NavStream::kAhrs:
+      addNmea(*ahrs_, out);
+      break;
+    case NavStream::kGps:
+      addNmea(*gps_, out);
+      break;
+    case NavStream::kDepth:
+      addNmea(*depth_, out);
+      break;
+    case NavStream::kCount:
+      break;
+  }
+  return out;
+}
+
+}  // namespace uvms::drivers
