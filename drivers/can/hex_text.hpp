@@ -1,8 +1,9 @@
 #pragma once
 
-// Hexadecimal text of CAN identifiers and data bytes, shared by the two text
+// Hexadecimal text of CAN identifiers and data bytes, shared by the text
 // formats of frames: slcan lines (slcan_codec.hpp) and candump logs
-// (candump_log.hpp). Both write upper case and read either case.
+// (candump_log.hpp), and by navigation recordings (drivers/nav/
+// nav_recording.hpp). All write upper case and read either case.
 
 #include <cstddef>
 #include <cstdint>

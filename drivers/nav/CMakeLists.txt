@@ -17,4 +17,6 @@ uvms_library(uvms_nav ALIAS nav
     vnymr_imu_driver.cpp
     nav_stream.cpp
     nav_sensor_suite.cpp
+    nav_recording.cpp
+    nav_sample_recorder.cpp
   DEPS uvms::core uvms::transports)
