@@ -113,6 +113,7 @@ bool NavSampleRecorder::dvl(double receive_time, const navigation::DvlSample& s)
   e.fixed.firmware_revision = 40;
   e.fixed.system_configuration = kSystemConfiguration;
   e.fixed.beams = 4;
+  e.fixed.cells = 1;
   e.fixed.coordinate_transform = kCoordinatesInstrument;
   e.fixed.beam_angle_deg = sensors_.dvl ? sensors_.dvl->beam_angle_deg : 25.0;
   e.variable.ensemble_number = ++ensemble_;
@@ -130,7 +131,7 @@ bool NavSampleRecorder::dvl(double receive_time, const navigation::DvlSample& s)
   }
   std::array<std::uint8_t, 256> bytes;
   return write(receive_time, NavStream::kDvl, bytes.data(),
-               encodePd0(e, false, bytes.data(), bytes.size()));
+               encodePd0(e, true, bytes.data(), bytes.size()));
 }
 
 bool NavSampleRecorder::fix(double receive_time, const navigation::PositionFixSample& s) noexcept {

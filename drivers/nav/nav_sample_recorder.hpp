@@ -8,7 +8,9 @@
 //   DvlSample                   -> a PD0 ensemble on `dvl`: instrument
 //                                  coordinates, 4 beams at the configured
 //                                  beam angle, bottom track with every
-//                                  beam's range = the altitude
+//                                  beam's range = the altitude, and a
+//                                  one-cell profile marked bad (dolfyn's
+//                                  reader needs a profile)
 //   DepthSample                 -> $YXDPT on `depth`
 //   PositionFixSample           -> $GPGGA on `gps`, through the configured
 //                                  origin's tangent plane; north and east

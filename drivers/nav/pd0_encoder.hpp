@@ -4,8 +4,8 @@
 // pd0.hpp documents and decodePd0 reads: the header, the data types the
 // ensemble has (fixed leader 59 bytes, firmware 51.x layout; variable
 // leader 65 bytes with the Y2K clock; bottom track 85 bytes), optionally a
-// water-profile velocity type with every cell marked bad (what a DVL pinging
-// the bottom only, with a profile configured, sends; decoders skip it), and
+// water-profile velocity type (0x0100, cells x beams) with every cell marked
+// bad, for readers that expect a profile (dolfyn's does; ours skips it), and
 // the checksum. Recordings of the simulator (nav_sample_recorder.hpp) and
 // the decoder's tests use it; dolfyn's RDI reader reads what it writes
 // (tests/interop).

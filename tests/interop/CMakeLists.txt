@@ -48,11 +48,12 @@ if(TEST interop_uvms_tp_vs_numpy)
 endif()
 
 # Navigation drivers (issue 17): our NMEA codecs against pynmea2, our PD0
-# decoder against dolfyn's RDI reader on recordings generated in Python.
+# decoder against dolfyn's RDI reader on recordings generated in Python, and
+# the navigation recordings our NavSampleRecorder writes against both.
 add_executable(nav_codec_tool nav_codec_tool.cpp)
 target_link_libraries(nav_codec_tool PRIVATE uvms::nav)
 uvms_target_warnings(nav_codec_tool)
-foreach(peer nmea_pynmea2 pd0_dolfyn)
+foreach(peer nmea_pynmea2 pd0_dolfyn nav_recording)
   uvms_pytest(interop_${peer} FILE test_${peer}.py)
   if(TEST interop_${peer})
     set_property(TEST interop_${peer} APPEND PROPERTY ENVIRONMENT

@@ -4,6 +4,9 @@
 //   nav_codec_tool nmea-decode FILE   -> one JSON line per decoded sentence, then counters
 //   nav_codec_tool nmea-encode FILE   -> sentences from "kind values..." lines, to stdout
 //   nav_codec_tool pd0-decode FILE    -> one JSON line per ensemble, then counters
+//   nav_codec_tool record SAMPLES CONFIG OUT
+//                                     -> a navigation recording of typed samples
+//                                        (NavSampleRecorder, CONFIG's `sensors:`)
 //
 // FILE is read whole and fed to the streaming parsers in 7-byte chunks, so
 // the reassembly path is what the peers check.
@@ -17,10 +20,14 @@
 #include <string>
 #include <vector>
 
+#include "drivers/nav/nav_sample_recorder.hpp"
+#include "drivers/nav/nav_sensor_config.hpp"
 #include "drivers/nav/nmea_framer.hpp"
 #include "drivers/nav/nmea_messages.hpp"
 #include "drivers/nav/pd0.hpp"
 #include "drivers/nav/stream_loops.hpp"
+#include "libuvms/config/config_node.hpp"
+#include "libuvms/navigation/sensor_mount.hpp"
 
 namespace {
 
@@ -252,6 +259,67 @@ int pd0Decode(const std::string& path) {
   return 0;
 }
 
+Eigen::Quaterniond fromRpy(double roll, double pitch, double yaw) {
+  return Eigen::Quaterniond(uvms::navigation::rotationFromRpy(roll, pitch, yaw));
+}
+
+// Lines "kind receive_time values...", SI units and radians:
+//   imu T wx wy wz fx fy fz roll pitch yaw     attitude T roll pitch yaw
+//   heading T h     depth T d     dvl T vx vy vz lock altitude     fix T north east sd
+int record(const std::string& samples, const std::string& config, const std::string& out) {
+  namespace nav = uvms::navigation;
+  const NavSensorsConfig sensors =
+      NavSensorsConfig::fromConfig(uvms::ConfigNode::loadFile(config)["sensors"]);
+  NavSampleRecorder recorder(out, sensors);
+  std::ifstream in(samples);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream f(line);
+    std::string kind;
+    double t = 0.0;
+    f >> kind >> t;
+    bool ok = false;
+    if (kind == "imu") {
+      nav::ImuSample imu;
+      double r = 0, p = 0, y = 0;
+      f >> imu.angular_velocity.x() >> imu.angular_velocity.y() >> imu.angular_velocity.z() >>
+          imu.specific_force.x() >> imu.specific_force.y() >> imu.specific_force.z() >> r >> p >> y;
+      ok = f && recorder.recordImu(t, imu, {t, fromRpy(r, p, y)});
+    } else if (kind == "attitude") {
+      double r = 0, p = 0, y = 0;
+      f >> r >> p >> y;
+      ok = f && recorder.recordAiding(t, nav::AttitudeSample{t, fromRpy(r, p, y)});
+    } else if (kind == "heading") {
+      nav::HeadingSample h{t, 0.0};
+      f >> h.heading;
+      ok = f && recorder.recordAiding(t, h);
+    } else if (kind == "depth") {
+      nav::DepthSample d{t, 0.0};
+      f >> d.depth;
+      ok = f && recorder.recordAiding(t, d);
+    } else if (kind == "dvl") {
+      nav::DvlSample d;
+      d.stamp = t;
+      int lock = 0;
+      f >> d.velocity.x() >> d.velocity.y() >> d.velocity.z() >> lock >> d.altitude;
+      d.bottom_lock = lock != 0;
+      ok = f && recorder.recordAiding(t, d);
+    } else if (kind == "fix") {
+      nav::PositionFixSample x;
+      x.stamp = t;
+      double sd = 0.0;
+      f >> x.position.x() >> x.position.y() >> sd;
+      x.stddev = Eigen::Vector3d::Constant(sd);
+      ok = f && recorder.recordAiding(t, x);
+    }
+    if (!ok) {
+      std::cerr << "cannot record: " << line << "\n";
+      return 1;
+    }
+  }
+  return recorder.flush() ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -263,10 +331,13 @@ int main(int argc, char** argv) {
       return nmeaEncode(args[1]);
     if (args.size() == 2 && args[0] == "pd0-decode")
       return pd0Decode(args[1]);
+    if (args.size() == 4 && args[0] == "record")
+      return record(args[1], args[2], args[3]);
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 1;
   }
-  std::cerr << "usage: nav_codec_tool nmea-decode|nmea-encode|pd0-decode FILE\n";
+  std::cerr << "usage: nav_codec_tool nmea-decode|nmea-encode|pd0-decode FILE\n"
+               "       nav_codec_tool record SAMPLES CONFIG OUT\n";
   return 2;
 }

@@ -188,6 +188,7 @@ TEST_F(NavSampleRecorderTest, WritesTheSensorsOwnFormats) {
   EXPECT_DOUBLE_EQ(e.fixed.beam_angle_deg, 25.0);
   EXPECT_EQ(e.variable.ensemble_number, 1u);
   EXPECT_DOUBLE_EQ(e.bottom.range[0], 0.01);  // locked without an altitude
+  EXPECT_EQ(e.skipped_types, 1);              // the profile
   EXPECT_EQ(std::string(rs[2].bytes.begin(), rs[2].bytes.end()).substr(0, 7), "$HEHDT,");
 }
 
