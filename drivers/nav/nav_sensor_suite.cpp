@@ -54,12 +54,12 @@ NavSensorSuite::NavSensorSuite(const NavSensorsConfig& config, const Clock& cloc
     imu_.emplace(link(NavStream::kImu), clock, *config_.imu);
   if (config_.dvl)
     dvl_.emplace(link(NavStream::kDvl), clock, *config_.dvl);
-  if (config_.ahrs)
-    ahrs_.emplace(link(NavStream::kAhrs), clock, *config_.ahrs);
-  if (config_.gps)
-    gps_.emplace(link(NavStream::kGps), clock, *config_.gps);
-  if (config_.depth)
-    depth_.emplace(link(NavStream::kDepth), clock, *config_.depth);
+  const std::array<const std::optional<NmeaDriverConfig>*, 3> nmea{&config_.ahrs, &config_.gps,
+                                                                   &config_.depth};
+  for (std::size_t i = 0; i < nmea_.size(); ++i) {
+    if (*nmea[i])
+      nmea_[i].emplace(links_[kFirstNmea + i], clock, **nmea[i]);
+  }
 }
 
 void NavSensorSuite::start(double) {
@@ -79,9 +79,9 @@ void NavSensorSuite::poll(double, ImuQueue& imu, AidingQueue& aiding) noexcept {
     imu_->poll(imu, aiding);
   if (dvl_)
     dvl_->poll(aiding);
-  for (auto* driver : {&ahrs_, &gps_, &depth_}) {
-    if (*driver)
-      (*driver)->poll(aiding);
+  for (auto& driver : nmea_) {
+    if (driver)
+      driver->poll(aiding);
   }
 }
 
@@ -99,24 +99,12 @@ void NavSensorSuite::consume(NavStream stream, const std::uint8_t* data, std::si
     ++unrouted_[index];
     return;
   }
-  switch (stream) {
-    case NavStream::kImu:
-      imu_->consume(data, size, receive_time, imu, aiding);
-      return;
-    case NavStream::kDvl:
-      dvl_->consume(data, size, receive_time, aiding);
-      return;
-    case NavStream::kAhrs:
-      ahrs_->consume(data, size, receive_time, aiding);
-      return;
-    case NavStream::kGps:
-      gps_->consume(data, size, receive_time, aiding);
-      return;
-    case NavStream::kDepth:
-      depth_->consume(data, size, receive_time, aiding);
-      return;
-    case NavStream::kCount:
-      return;
+  if (stream == NavStream::kImu) {
+    imu_->consume(data, size, receive_time, imu, aiding);
+  } else if (stream == NavStream::kDvl) {
+    dvl_->consume(data, size, receive_time, aiding);
+  } else {
+    nmea_[index - kFirstNmea]->consume(data, size, receive_time, aiding);
   }
 }
 
@@ -133,40 +121,27 @@ NavCounters NavSensorSuite::counters(NavStream stream) const noexcept {
     out.add("unrouted", unrouted_[index]);
     return out;
   }
-  switch (stream) {
-    case NavStream::kImu:
-      out.add("samples", imu_->stats().samples);
-      out.add("malformed", imu_->stats().malformed);
-      out.add("ignored", imu_->stats().ignored);
-      addFramer(imu_->framer(), out);
-      break;
-    case NavStream::kDvl: {
-      const DvlDriverStats& s = dvl_->stats();
-      out.add("samples", s.samples);
-      out.add("no_bottom_track", s.no_bottom_track);
-      out.add("unsupported_coordinates", s.unsupported_coordinates);
-      out.add("beam_angle_mismatch", s.beam_angle_mismatch);
-      if (config_.dvl->link.format == NavFormat::kPd6) {
-        for (int i = 0; i < kPd6RejectCount; ++i)
-          out.add(kPd6Rejects[i], dvl_->pd6().rejects()[i]);
-      } else {
-        out.add("ensembles", dvl_->pd0().ensembles());
-        for (int i = 0; i < kPd0RejectCount; ++i)
-          out.add(kPd0Rejects[i], dvl_->pd0().rejects()[i]);
-      }
-      break;
+  if (stream == NavStream::kImu) {
+    out.add("samples", imu_->stats().samples);
+    out.add("malformed", imu_->stats().malformed);
+    out.add("ignored", imu_->stats().ignored);
+    addFramer(imu_->framer(), out);
+  } else if (stream == NavStream::kDvl) {
+    const DvlDriverStats& s = dvl_->stats();
+    out.add("samples", s.samples);
+    out.add("no_bottom_track", s.no_bottom_track);
+    out.add("unsupported_coordinates", s.unsupported_coordinates);
+    out.add("beam_angle_mismatch", s.beam_angle_mismatch);
+    if (config_.dvl->link.format == NavFormat::kPd6) {
+      for (int i = 0; i < kPd6RejectCount; ++i)
+        out.add(kPd6Rejects[i], dvl_->pd6().rejects()[i]);
+    } else {
+      out.add("ensembles", dvl_->pd0().ensembles());
+      for (int i = 0; i < kPd0RejectCount; ++i)
+        out.add(kPd0Rejects[i], dvl_->pd0().rejects()[i]);
     }
-    case NavStream::kAhrs:
-      addNmea(*ahrs_, out);
-      break;
-    case NavStream::kGps:
-      addNmea(*gps_, out);
-      break;
-    case NavStream::kDepth:
-      addNmea(*depth_, out);
-      break;
-    case NavStream::kCount:
-      break;
+  } else {
+    addNmea(*nmea_[index - kFirstNmea], out);
   }
   return out;
 }

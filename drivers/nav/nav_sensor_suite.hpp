@@ -77,11 +77,17 @@ class NavSensorSuite final : public NavigationSensors {
 
   const VnymrImuDriver* imu() const noexcept { return imu_ ? &*imu_ : nullptr; }
   const DvlDriver* dvl() const noexcept { return dvl_ ? &*dvl_ : nullptr; }
-  const NmeaNavDriver* ahrs() const noexcept { return ahrs_ ? &*ahrs_ : nullptr; }
-  const NmeaNavDriver* gps() const noexcept { return gps_ ? &*gps_ : nullptr; }
-  const NmeaNavDriver* depth() const noexcept { return depth_ ? &*depth_ : nullptr; }
+  const NmeaNavDriver* ahrs() const noexcept { return nmea(NavStream::kAhrs); }
+  const NmeaNavDriver* gps() const noexcept { return nmea(NavStream::kGps); }
+  const NmeaNavDriver* depth() const noexcept { return nmea(NavStream::kDepth); }
 
  private:
+  static constexpr int kFirstNmea = static_cast<int>(NavStream::kAhrs);
+  const NmeaNavDriver* nmea(NavStream stream) const noexcept {
+    const auto& d = nmea_[static_cast<int>(stream) - kFirstNmea];
+    return d ? &*d : nullptr;
+  }
+
   // The drivers' transport: forwards to the opened link, reads nothing
   // before start() and after stop(), so drivers (and their counters) live
   // from construction and replay needs no link at all.
@@ -110,9 +116,8 @@ class NavSensorSuite final : public NavigationSensors {
   std::array<Link, kNavStreamCount> links_;
   std::optional<VnymrImuDriver> imu_;
   std::optional<DvlDriver> dvl_;
-  std::optional<NmeaNavDriver> ahrs_;
-  std::optional<NmeaNavDriver> gps_;
-  std::optional<NmeaNavDriver> depth_;
+  // ahrs, gps and depth, in NavStream order from kAhrs.
+  std::array<std::optional<NmeaNavDriver>, kNavStreamCount - kFirstNmea> nmea_;
   std::array<std::uint64_t, kNavStreamCount> unrouted_{};
 };
 

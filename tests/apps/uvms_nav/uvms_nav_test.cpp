@@ -72,6 +72,19 @@ class UvmsNavTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(directory_); }
 
+  // The first `count` events as NavSampleRecorder writes them.
+  fs::path record(const std::vector<Event>& events, std::size_t count) {
+    const fs::path recording = directory_ / "dive.nav";
+    drivers::NavSampleRecorder recorder(recording.string(), sensors_);
+    for (std::size_t i = 0; i < count; ++i) {
+      const Event& e = events[i];
+      const bool ok = e.is_imu ? recorder.recordImu(e.receive_time, e.imu, e.unit_attitude)
+                               : recorder.recordAiding(e.receive_time, e.aiding);
+      EXPECT_TRUE(ok) << i;
+    }
+    return recording;
+  }
+
   Outcome nav(const std::string& arguments) {
     const fs::path out = directory_ / "out.txt";
     const fs::path err = directory_ / "err.txt";
@@ -84,8 +97,9 @@ class UvmsNavTest : public ::testing::Test {
   // 30 s of a dive at the Girona1000's rates: IMU 100 Hz, AHRS attitude
   // 10 Hz, DVL 8.3 Hz, depth 5 Hz, GPS 1 Hz (north and east, as GGA carries
   // them), each received its sensor's latency after its stamp.
-  std::vector<Event> dive(const navigation::NavigationFilterConfig& filter,
-                          const drivers::NavSensorsConfig& sensors) {
+  std::vector<Event> dive() {
+    const navigation::NavigationFilterConfig& filter = filter_config_;
+    const drivers::NavSensorsConfig& sensors = sensors_;
     navigation::testing::SimulatedDive d(filter, 11);
     d.truth.position = {0.3, -0.2, 0.5};
     std::vector<Event> events;
@@ -122,6 +136,11 @@ class UvmsNavTest : public ::testing::Test {
   }
 
   fs::path directory_;
+  const ConfigNode root_ = ConfigNode::loadFile(kConfig);
+  const navigation::NavigationFilterConfig filter_config_ =
+      navigation::NavigationFilterConfig::fromConfig(root_["filter"]);
+  const drivers::NavSensorsConfig sensors_ =
+      drivers::NavSensorsConfig::fromConfig(root_["sensors"]);
 };
 
 // What the wire keeps of a sample: specific force to 1e-3 m/s^2 and rate to
@@ -209,20 +228,8 @@ Difference compare(const std::vector<YAML::Node>& replay,
 }
 
 TEST_F(UvmsNavTest, ReplayOfARecordedDiveEqualsTheFilterFedTheSamples) {
-  const ConfigNode root = ConfigNode::loadFile(kConfig);
-  const auto filter_config = navigation::NavigationFilterConfig::fromConfig(root["filter"]);
-  const auto sensors = drivers::NavSensorsConfig::fromConfig(root["sensors"]);
-  const std::vector<Event> events = dive(filter_config, sensors);
-
-  const fs::path recording = directory_ / "dive.nav";
-  {
-    drivers::NavSampleRecorder recorder(recording.string(), sensors);
-    for (const Event& e : events) {
-      const bool ok = e.is_imu ? recorder.recordImu(e.receive_time, e.imu, e.unit_attitude)
-                               : recorder.recordAiding(e.receive_time, e.aiding);
-      ASSERT_TRUE(ok);
-    }
-  }
+  const std::vector<Event> events = dive();
+  const fs::path recording = record(events, events.size());
   const Outcome run =
       nav("replay " + recording.string() + " --config " + kConfig + " --format jsonl");
   ASSERT_EQ(run.status, 0) << run.err;
@@ -232,7 +239,7 @@ TEST_F(UvmsNavTest, ReplayOfARecordedDiveEqualsTheFilterFedTheSamples) {
   for (std::size_t k = 0; k + 1 < out.size(); ++k)
     replay.push_back(YAML::Load(out[k]));
 
-  navigation::NavigationFilter filter(filter_config);
+  navigation::NavigationFilter filter(filter_config_);
   const std::vector<navigation::NavigationEstimate> direct = filtered(events, filter);
   ASSERT_EQ(direct.size(), 3000u);
   EXPECT_TRUE(direct.back().status.valid);
@@ -252,7 +259,7 @@ TEST_F(UvmsNavTest, ReplayOfARecordedDiveEqualsTheFilterFedTheSamples) {
   std::vector<Event> wire;
   for (const Event& e : events)
     wire.push_back(roundedToTheWire(e));
-  navigation::NavigationFilter rounded_filter(filter_config);
+  navigation::NavigationFilter rounded_filter(filter_config_);
   const Difference tight = compare(replay, filtered(wire, rounded_filter));
   EXPECT_LT(tight.position, 1e-3);
   EXPECT_LT(tight.velocity, 1e-5);
@@ -279,19 +286,8 @@ TEST_F(UvmsNavTest, ReplayOfARecordedDiveEqualsTheFilterFedTheSamples) {
 }
 
 TEST_F(UvmsNavTest, CsvEveryNthEstimateWithCountersOnStderr) {
-  const ConfigNode root = ConfigNode::loadFile(kConfig);
-  const auto filter_config = navigation::NavigationFilterConfig::fromConfig(root["filter"]);
-  const auto sensors = drivers::NavSensorsConfig::fromConfig(root["sensors"]);
-  const std::vector<Event> events = dive(filter_config, sensors);
-  const fs::path recording = directory_ / "dive.nav";
-  {
-    drivers::NavSampleRecorder recorder(recording.string(), sensors);
-    for (std::size_t i = 0; i < 1000; ++i) {
-      const Event& e = events[i];
-      ASSERT_TRUE(e.is_imu ? recorder.recordImu(e.receive_time, e.imu, e.unit_attitude)
-                           : recorder.recordAiding(e.receive_time, e.aiding));
-    }
-  }
+  const std::vector<Event> events = dive();
+  const fs::path recording = record(events, 1000);
   const Outcome run = nav("replay " + recording.string() + " --config " + kConfig + " --every 50");
   ASSERT_EQ(run.status, 0) << run.err;
   const std::vector<std::string> out = lines(run.out);

@@ -16,6 +16,13 @@ NmeaSentence parse(const std::string& line, NmeaFramer& framer) {
   return s;
 }
 
+// The sentence of `body` with its checksum and line end.
+std::string line(const std::string& body) {
+  char tail[8];
+  std::snprintf(tail, sizeof(tail), "*%02X\r\n", nmeaChecksum(body));
+  return "$" + body + tail;
+}
+
 TEST(NmeaMessages, DecodesTheReferenceGga) {
   NmeaFramer framer;
   const NmeaSentence s =
@@ -119,11 +126,6 @@ TEST(NmeaMessages, EncodedSentencesDecodeToTheSameValues) {
 
 TEST(NmeaMessages, RejectsMalformedFieldsAndReportsNoFix) {
   NmeaFramer framer;
-  const auto line = [](const std::string& body) {
-    char tail[8];
-    std::snprintf(tail, sizeof(tail), "*%02X\r\n", nmeaChecksum(body));
-    return "$" + body + tail;
-  };
   NmeaGga g;
   EXPECT_EQ(decodeGga(parse(line("GPGGA,123519,,,,,0,00,,,M,,M,,"), framer), g),
             NmeaDecode::kNoFix);
@@ -205,11 +207,6 @@ TEST(NmeaMessages, EncodesVnymrInTheUnitsOwnFieldWidths) {
 
 TEST(NmeaMessages, RejectsMalformedVnymr) {
   NmeaFramer framer;
-  const auto line = [](const std::string& body) {
-    char tail[8];
-    std::snprintf(tail, sizeof(tail), "*%02X\r\n", nmeaChecksum(body));
-    return "$" + body + tail;
-  };
   const std::string ok = "+010.000,+001.000,-002.000,+0.1,+0.2,+0.3,+0.1,+0.2,-9.8,0.01,0.02,0.03";
   NmeaVnymr m;
   EXPECT_EQ(decodeVnymr(parse(line("VNYMR," + ok), framer), m), NmeaDecode::kOk);

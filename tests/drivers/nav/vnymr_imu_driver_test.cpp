@@ -1,5 +1,6 @@
 #include "drivers/nav/vnymr_imu_driver.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,13 +38,19 @@ struct Fixture {
   ManualClock clock{20.0};
   ImuQueue imu;
   AidingQueue aiding;
+  // Sends `line` to a fresh driver and polls it once.
+  const VnymrImuDriver& poll(const std::string& line) {
+    driver.emplace(transport, clock, config);
+    pipe.push(bytes(line));
+    driver->poll(imu, aiding);
+    return *driver;
+  }
+  std::optional<VnymrImuDriver> driver;
 };
 
 TEST(VnymrImuDriver, GivesSpecificForceAndRateAsTheUnitReportsThem) {
   Fixture f(true);
-  VnymrImuDriver driver(f.transport, f.clock, f.config);
-  f.pipe.push(bytes(kCaptured));
-  driver.poll(f.imu, f.aiding);
+  const VnymrImuDriver& driver = f.poll(kCaptured);
   ASSERT_EQ(f.imu.size(), 1u);
   EXPECT_DOUBLE_EQ(f.imu[0].stamp, 20.0 - 0.008);
   EXPECT_TRUE(f.imu[0].specific_force.isApprox(Eigen::Vector3d(0.252, -3.706, -3.874)));
@@ -58,9 +65,7 @@ TEST(VnymrImuDriver, AttitudeAndSpecificForceAgreeOnGravityAtRest) {
   // 3-2-1 Euler angles of the sensor in NED, rotate its specific force onto
   // (0, 0, -g). A roll of the other sign would leave 0.67 m/s^2 level.
   Fixture f(true);
-  VnymrImuDriver driver(f.transport, f.clock, f.config);
-  f.pipe.push(bytes(kManual));
-  driver.poll(f.imu, f.aiding);
+  f.poll(kManual);
   ASSERT_EQ(f.imu.size(), 1u);
   ASSERT_EQ(f.aiding.size(), 1u);
   const Eigen::Quaterniond q = std::get<navigation::AttitudeSample>(f.aiding[0]).orientation;
@@ -74,14 +79,13 @@ TEST(VnymrImuDriver, AttitudeAndSpecificForceAgreeOnGravityAtRest) {
 
 TEST(VnymrImuDriver, CountsRejectsAndLeavesAttitudeOutWhenConfigured) {
   Fixture f(false);
-  VnymrImuDriver driver(f.transport, f.clock, f.config);
   std::string corrupt = kCaptured;
   corrupt[10] = '7';  // checksum no longer matches
-  f.pipe.push(bytes(corrupt));
-  f.pipe.push(bytes("$VNYMR,+1,+2*5D\r\n"));  // two fields
-  f.pipe.push(bytes("$VNERR,03*72\r\n"));     // an error reply
-  f.pipe.push(bytes("garbage" + kCaptured));
-  driver.poll(f.imu, f.aiding);
+  const VnymrImuDriver& driver = f.poll(corrupt +
+                                        "$VNYMR,+1,+2*5D\r\n"  // two fields
+                                        "$VNERR,03*72\r\n"     // an error reply
+                                        "garbage" +
+                                        kCaptured);
   EXPECT_EQ(f.imu.size(), 1u);
   EXPECT_EQ(f.aiding.size(), 0u);
   EXPECT_EQ(driver.framer().rejects()[static_cast<int>(NmeaReject::kBadChecksum)], 1u);
