@@ -9,6 +9,7 @@
 // previous one, as the vehicle's tick does, so the filter can be tuned on a
 // dive offline. docs/navigation.md describes the formats.
 
+#include <array>
 #include <cstdint>
 #include <iostream>
 #include <string>
@@ -53,9 +54,8 @@ struct Options {
   long every = 1;
 };
 
-Options parseOptions(int argc, char** argv) {
+Options parseOptions(const uvms::apps::CommandLine& cli) {
   using uvms::apps::UsageError;
-  const uvms::apps::CommandLine cli(argc, argv, {{"--config", 1}, {"--format", 1}, {"--every", 1}});
   const auto& args = cli.positional();
   if (args.empty() || args.front() != "replay")
     throw UsageError(args.empty() ? "a command is required" : "unknown command '" + args[0] + "'");
@@ -130,13 +130,13 @@ void writeSummary(std::ostream& out, const Totals& totals, const drivers::NavSen
 }
 
 int run(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--help") {
-      std::cout << kUsage;
-      return 0;
-    }
+  const uvms::apps::CommandLine cli(
+      argc, argv, {{"--config", 1}, {"--format", 1}, {"--every", 1}, {"--help", 0}});
+  if (cli.has("--help")) {
+    std::cout << kUsage;
+    return 0;
   }
-  const Options options = parseOptions(argc, argv);
+  const Options options = parseOptions(cli);
   // The configuration is checked and the recording opened before anything is
   // printed; a malformed line stops the replay where it stands.
   const uvms::ConfigNode root = uvms::ConfigNode::loadFile(options.config);
