@@ -29,6 +29,8 @@
 #include "apps/uvms_mission/navigation_error_monitor.hpp"
 #include "apps/uvms_mission/sim_loop_driver.hpp"
 #include "drivers/nav/filtered_navigation.hpp"
+#include "drivers/nav/nav_sample_recorder.hpp"
+#include "drivers/nav/recording_navigation_sensors.hpp"
 #include "drivers/sim/plant_parameters.hpp"
 #include "drivers/sim/scenario.hpp"
 #include "drivers/sim/simulator.hpp"
@@ -46,7 +48,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: uvms_mission --sim [--config FILE] [--tree FILE] [--scenario FILE] [--seed N]\n"
     "                    [--set KEY.PATH=VALUE ...] [--summary FILE] [--log FILE]\n"
-    "                    [--max-time S] [--realtime [--rt-priority N] [--rt-cpus LIST]\n"
+    "                    [--record-nav FILE] [--max-time S] [--realtime [--rt-priority N] "
+    "[--rt-cpus LIST]\n"
     "                    [--rt-lock-memory]] [--quiet] [--help]\n"
     "\n"
     "Runs the cathodic-protection survey: localize the structure, approach, dock with\n"
@@ -55,8 +58,9 @@ constexpr const char* kUsage =
     "at the end. Telemetry goes out over LCM and into the mission log (telemetry.yaml).\n"
     "\n"
     "  --sim              run on the built-in simulator, in lock-step, as fast as the\n"
-    "                     machine allows (required: this build has no navigation driver\n"
-    "                     for the vehicle, see docs/deployment.md)\n"
+    "                     machine allows; the controller flies on the navigation filter\n"
+    "                     over the simulated sensors (required: the vehicle mode, on\n"
+    "                     the devices' drivers, is not wired yet; docs/deployment.md)\n"
     "  --config FILE      vehicle configuration (default: girona1000.yaml of the\n"
     "                     configuration directory, $UVMS_CONFIG_DIR)\n"
     "  --tree FILE        behaviour tree (default: cp_survey.yaml of the tree\n"
@@ -72,6 +76,9 @@ constexpr const char* kUsage =
     "  --summary FILE     write the end-of-mission summary as JSON (docs/mission.md)\n"
     "  --log FILE         the mission log (default: next free name in telemetry.yaml's\n"
     "                     log directory); must not exist\n"
+    "  --record-nav FILE  also write the simulated navigation sensors' streams, in\n"
+    "                     their own formats, as a navigation recording for\n"
+    "                     `uvms_nav replay` (docs/navigation.md); must not exist\n"
     "  --max-time S       give up after S seconds of mission time (default 1800): the\n"
     "                     tree is halted and the mission fails\n"
     "  --realtime         pace the simulation to the wall clock with the vehicle's\n"
@@ -102,6 +109,7 @@ struct Options {
   std::vector<std::string> overrides;
   std::optional<std::string> summary_path;
   std::optional<std::string> log_path;
+  std::optional<std::string> record_nav_path;
   double max_time = 1800.0;
   bool realtime = false;
   uvms::apps::RealtimePolicy realtime_policy;
@@ -115,8 +123,8 @@ Options parseOptions(const uvms::apps::CommandLine& cli) {
   }
   if (!cli.has("--sim")) {
     throw UsageError(
-        "--sim is required: this build has no navigation driver, so the vehicle mode "
-        "cannot run (docs/deployment.md)");
+        "--sim is required: the vehicle mode (uvms_mission on the devices' and the "
+        "navigation sensors' drivers) is not wired yet (docs/deployment.md)");
   }
   Options options;
   options.config_path = cli.value("--config", uvms::apps::defaultConfigFile("girona1000.yaml"));
@@ -137,6 +145,9 @@ Options parseOptions(const uvms::apps::CommandLine& cli) {
   }
   if (cli.has("--log")) {
     options.log_path = cli.value("--log", "");
+  }
+  if (cli.has("--record-nav")) {
+    options.record_nav_path = cli.value("--record-nav", "");
   }
   options.max_time = uvms::apps::parseNumber(cli.value("--max-time", "1800"), "--max-time");
   if (options.max_time <= 0.0) {
@@ -185,6 +196,7 @@ int run(int argc, char** argv) {
                                      {"--set", -1},
                                      {"--summary", 1},
                                      {"--log", 1},
+                                     {"--record-nav", 1},
                                      {"--max-time", 1},
                                      {"--realtime", 0},
                                      {"--rt-priority", 1},
@@ -245,7 +257,20 @@ int run(int argc, char** argv) {
   // sensors: the plant's truth reaches only the monitor and the summary.
   sim.navigationSensors().setDriverSettings(
       uvms::drivers::sim::driverSettings(runtime_config.navigation));
-  uvms::drivers::FilteredNavigation navigation(sim.navigationSensors(), runtime_config.navigation);
+  std::optional<uvms::drivers::NavSampleRecorder> nav_recorder;
+  std::optional<uvms::drivers::RecordingNavigationSensors> recorded_sensors;
+  uvms::drivers::NavigationSensors* sensors = &sim.navigationSensors();
+  if (options.record_nav_path) {
+    if (std::filesystem::exists(*options.record_nav_path)) {
+      throw uvms::apps::UsageError("--record-nav: '" + *options.record_nav_path +
+                                   "' exists (a recording is never overwritten)");
+    }
+    nav_recorder.emplace(*options.record_nav_path, uvms::drivers::NavSensorsConfig::fromConfig(
+                                                       runtime_config.navigation["sensors"]));
+    recorded_sensors.emplace(sim.navigationSensors(), *nav_recorder);
+    sensors = &*recorded_sensors;
+  }
+  uvms::drivers::FilteredNavigation navigation(*sensors, runtime_config.navigation);
   devices.navigation = &navigation;
   uvms::mission::VehicleRuntime runtime(runtime_config, devices, localizer);
   uvms::mission::MissionProgress mission_progress;
@@ -347,6 +372,11 @@ int run(int argc, char** argv) {
   if (const std::size_t refused = recorder.refusedEvents() + telemetry.refused(); refused > 0) {
     summary.errors.push_back(std::to_string(refused) +
                              " telemetry sample(s) or event(s) refused by the publisher");
+  }
+  if (nav_recorder && (!nav_recorder->flush() || nav_recorder->failures() > 0)) {
+    summary.errors.push_back("the navigation recording lost " +
+                             std::to_string(nav_recorder->failures()) +
+                             " sample(s) or failed to flush");
   }
   publisher.stop();
   summary.log_path = log_path;

@@ -65,8 +65,11 @@ DriverSettings driverSettings(const ConfigNode& navigation) {
   const auto set = [&out](NavigationSensor sensor, double latency) {
     out.latency[static_cast<std::size_t>(sensor)] = latency;
   };
+  if (sensors.imu) {
+    set(NavigationSensor::kIns, sensors.imu->link.latency);
+  }
   if (sensors.ahrs) {
-    set(NavigationSensor::kIns, sensors.ahrs->link.latency);
+    out.attitude_latency = sensors.ahrs->link.latency;
   }
   if (sensors.dvl) {
     set(NavigationSensor::kDvl, sensors.dvl->link.latency);
@@ -266,7 +269,10 @@ void SimNavigationSensors::poll(double now, ImuQueue& imu, AidingQueue& aiding) 
   for (std::size_t i = 0; i < aiding_wire_.size; ++i) {
     InFlight<navigation::AidingSample>& item = aiding_wire_.items[i];
     if (item.arrival <= now + kSlack) {
-      const double stamp = now - driver_.latency[static_cast<std::size_t>(item.sensor)];
+      const double latency = std::holds_alternative<navigation::AttitudeSample>(item.sample)
+                                 ? driver_.attitude_latency
+                                 : driver_.latency[static_cast<std::size_t>(item.sensor)];
+      const double stamp = now - latency;
       std::visit([stamp](auto& s) noexcept { s.stamp = stamp; }, item.sample);
       (void)aiding.push(item.sample);
     } else {

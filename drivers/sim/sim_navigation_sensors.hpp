@@ -37,9 +37,13 @@ inline constexpr int kNavigationSensorCount = static_cast<int>(NavigationSensor:
 /// What the vehicle's drivers are configured with and put into the samples
 /// they deliver, which the simulator's sensors cannot know by themselves.
 struct DriverSettings {
-  /// [s] per sensor: samples are stamped with their arrival time minus it,
-  /// as the drivers of drivers/nav stamp theirs.
+  /// [s] per sensor: samples are stamped with the time they are read minus
+  /// it, as the drivers of drivers/nav stamp theirs (the INS's entry is its
+  /// IMU output's).
   std::array<double, kNavigationSensorCount> latency{};
+  /// [s] of the INS's attitude output, which the vehicle reads on its own
+  /// port (navigation.yaml's `ahrs`).
+  double attitude_latency = 0.0;
   /// [m] the one-sigma a GPS fix is reported with (the GPS driver's
   /// fix_stddev at HDOP 1).
   double gps_fix_stddev = 0.25;
@@ -126,7 +130,8 @@ class SimNavigationSensors final : public NavigationSensors {
 const char* toString(NavigationSensor sensor) noexcept;
 
 /// The vehicle drivers' settings from the `sensors` map of a navigation.yaml
-/// root (its `ahrs` is the INS; a sensor it does not list stamps at arrival).
+/// root (its `imu` and `ahrs` are the INS's two outputs; a sensor it does not
+/// list stamps at arrival).
 DriverSettings driverSettings(const ConfigNode& navigation);
 
 }  // namespace uvms::drivers::sim

@@ -5,6 +5,7 @@ uvms_pytest(e2e_cp_survey_mission FILE test_cp_survey_mission.py LABELS e2e)
 if(TEST e2e_cp_survey_mission)
   set_property(TEST e2e_cp_survey_mission APPEND PROPERTY ENVIRONMENT
     "UVMS_MISSION=$<TARGET_FILE:uvms_mission_exe>"
+    "UVMS_NAV=$<TARGET_FILE:uvms_nav_exe>"
     "UVMS_LCM_PYTHON=${UVMS_LCM_PYTHON_DIR}")
   set_tests_properties(e2e_cp_survey_mission PROPERTIES TIMEOUT 1500)
 endif()

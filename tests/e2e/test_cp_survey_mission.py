@@ -26,6 +26,7 @@ import pytest
 import yaml
 
 MISSION = os.environ["UVMS_MISSION"]
+NAV = os.environ["UVMS_NAV"]
 TYPES = os.environ["UVMS_LCM_PYTHON"]
 SOURCE = os.environ["UVMS_SOURCE_DIR"]
 CONFIG = os.path.join(SOURCE, "apps", "config")
@@ -247,7 +248,7 @@ def test_bad_input_is_named_and_nothing_runs(tmp_path, args, expected):
 def test_without_sim_the_vehicle_mode_is_refused_with_the_reason(tmp_path):
     result = subprocess.run([MISSION], cwd=tmp_path, capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
-    assert "navigation driver" in result.stderr
+    assert "vehicle mode" in result.stderr
 
 
 def test_a_lost_arm_holds_the_vehicle_names_the_device_and_floats_it_up(tmp_path):
@@ -326,3 +327,32 @@ def test_without_its_ins_the_navigation_never_becomes_ready_and_nothing_moves(tm
     assert result.returncode != 0
     assert "cannot start: device 'navigation'" in result.stderr, result.stderr
     assert "no IMU sample" in result.stderr
+
+
+def test_a_recorded_dive_replays_in_uvms_nav_to_the_missions_own_estimate(tmp_path):
+    # The simulator's sensor streams, written in their own formats while the
+    # mission flies on them, read back through the real drivers and filter.
+    recording = tmp_path / "dive.nav"
+    _, summary, log = run_mission(tmp_path, "--quiet", "--max-time", "20",
+                                  "--record-nav", str(recording), check_code=1)
+    assert not any("navigation recording" in e for e in summary["errors"]), summary["errors"]
+    result = subprocess.run([NAV, "replay", str(recording), "--format", "jsonl"],
+                            capture_output=True, text=True, timeout=300, check=True)
+    rows = [json.loads(line) for line in result.stdout.splitlines()]
+    final = rows.pop()["summary"]
+    assert rows, result.stderr
+    latency = load_yaml("navigation.yaml")["sensors"]["imu"]["latency"]
+    # An estimate is stamped with its IMU sample's time, read latency after
+    # it in the tick that the log's vehicle state records.
+    by_stamp = {round((r["stamp"] + latency) * 1e3): r for r in rows}
+    compared = 0
+    for t, m in vehicle_states(read_log(log)):
+        r = by_stamp.get(round(t * 1e3))
+        if r is None or t < 1.0:
+            continue
+        compared += 1
+        assert max(abs(a - b) for a, b in zip(r["position"], m.position)) < 2e-3, (t, r, m)
+    assert compared > 300, compared
+    # Every stream's bytes went through its driver; the filter took the DVL.
+    assert final["queues"] == {"imu_dropped": 0, "aiding_dropped": 0}
+    assert final["filter"]["accepted"]["dvl"] > 100
