@@ -175,19 +175,22 @@ template <int M>
 bool NavigationFilter::correct(const Eigen::Matrix<double, M, 1>& residual,
                                const Eigen::Matrix<double, M, kErrorStateDim>& h,
                                const Eigen::Matrix<double, M, M>& noise, double gate) noexcept {
-  const Eigen::Matrix<double, kErrorStateDim, M> pht = covariance_ * h.transpose();
-  const Eigen::Matrix<double, M, M> s = h * pht + noise;
+  // Coefficient-based products: at 15 x 15 by 15 x M Eigen would otherwise
+  // take its general (packing, cache-blocking) matrix product, which cost
+  // half of the tick's time.
+  const Eigen::Matrix<double, kErrorStateDim, M> pht = covariance_.lazyProduct(h.transpose());
+  const Eigen::Matrix<double, M, M> s = h.lazyProduct(pht) + noise;
   // M <= 3: Eigen inverts fixed-size matrices that small in closed form.
   const Eigen::Matrix<double, M, M> s_inverse = s.inverse();
   const double d2 = residual.dot(s_inverse * residual);
   if (!(d2 <= gate))
     return false;  // also rejects NaN
-  const Eigen::Matrix<double, kErrorStateDim, M> k = pht * s_inverse;
+  const Eigen::Matrix<double, kErrorStateDim, M> k = pht.lazyProduct(s_inverse);
   const Eigen::Matrix<double, kErrorStateDim, 1> dx = k * residual;
   // P - K S K^T (= (I - K H) P for the optimal gain), symmetrized: a
   // twelfth of the Joseph form's cost, and in double precision at these
   // condition numbers as accurate (the NEES test would show otherwise).
-  covariance_.noalias() -= k * pht.transpose();
+  covariance_.noalias() -= k.lazyProduct(pht.transpose());
   covariance_ = (0.5 * (covariance_ + covariance_.transpose())).eval();
 
   state_.position += dx.template segment<3>(kP);

@@ -85,6 +85,39 @@ void BM_TickWithLateDvl(benchmark::State& state) {
 }
 BENCHMARK(BM_TickWithLateDvl);
 
+// One second of the mission's ticks at the Girona1000's rates and the
+// stamps the mission gives its samples (docs/navigation.md): the INS's
+// attitude every tick on the newest tick, the DVL at 8 Hz 50 ms late (five
+// ticks re-run) and the depth at 5 Hz 20 ms late (two re-run). The time
+// reported is the second's 100 ticks; per tick, divide by 100.
+void BM_TickAtTheGirona1000Rates(benchmark::State& state) {
+  Run run;
+  AidingSample attitude = run.dive.attitude();
+  AidingSample dvl = run.dive.dvl();
+  AidingSample depth = run.dive.depth();
+  std::array<AidingSample, 3> aiding;
+  for (auto _ : state) {
+    for (int k = 0; k < 100; ++k) {
+      const ImuSample imu = run.next();
+      std::size_t n = 0;
+      std::get<AttitudeSample>(attitude).stamp = imu.stamp;
+      aiding[n++] = attitude;
+      if (k % 25 == 0 || k % 25 == 12) {  // 8 per second
+        std::get<DvlSample>(dvl).stamp = imu.stamp - 0.05;
+        aiding[n++] = dvl;
+      }
+      if (k % 20 == 0) {
+        std::get<DepthSample>(depth).stamp = imu.stamp - 0.02;
+        aiding[n++] = depth;
+      }
+      run.filter.update({imu, aiding.data(), n}, run.out);
+      benchmark::DoNotOptimize(run.out.state.position);
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * 100);  // ticks: 1 / items_per_second each
+}
+BENCHMARK(BM_TickAtTheGirona1000Rates);
+
 void BM_Pd0Ensemble(benchmark::State& state) {
   const std::vector<std::uint8_t> bytes =
       uvms::drivers::testing::encoded(uvms::drivers::testing::testEnsemble());
