@@ -84,19 +84,6 @@ DriverSettings driverSettings(const ConfigNode& navigation) {
   return out;
 }
 
-bool SimNavigationSensors::Sampler::due(double t) noexcept {
-  // As the simulator's own samplers: a tolerance far below the physics step
-  // keeps t = k * period on its sample despite rounding.
-  constexpr double kSlack = 1e-9;
-  if (t + kSlack < next) {
-    return false;
-  }
-  while (next <= t + kSlack) {
-    next += period;
-  }
-  return true;
-}
-
 SimNavigationSensors::SimNavigationSensors(const NavigationSensorParameters& parameters,
                                            const NavigationSensorErrors& errors,
                                            double seabed_depth, std::uint64_t seed)

@@ -24,6 +24,7 @@
 #include "drivers/sim/gauss_markov.hpp"
 #include "drivers/sim/navigation_sensor_parameters.hpp"
 #include "drivers/sim/noise_stream.hpp"
+#include "drivers/sim/sampler.hpp"
 #include "libuvms/config/config_node.hpp"
 
 namespace uvms::drivers::sim {
@@ -76,11 +77,6 @@ class SimNavigationSensors final : public NavigationSensors {
   std::uint64_t overflows() const noexcept { return overflows_; }
 
  private:
-  struct Sampler {
-    double period = 0.0;
-    double next = 0.0;
-    bool due(double t) noexcept;
-  };
   template <class Sample>
   struct InFlight {
     double arrival = 0.0;

@@ -54,19 +54,6 @@ int pistonQ(const Model& model) {
 
 }  // namespace
 
-bool Simulator::Sampler::due(double t) noexcept {
-  // A tolerance far below any step keeps t = k * period on its sample
-  // despite rounding in the accumulated time.
-  constexpr double kSlack = 1e-9;
-  if (t + kSlack < next) {
-    return false;
-  }
-  while (next <= t + kSlack) {
-    next += period;
-  }
-  return true;
-}
-
 Simulator::Simulator(const Model& model, const PlantParameters& plant, const Scenario& scenario)
     : model_(model),
       parameters_(plant),

@@ -22,6 +22,7 @@
 #include "drivers/sim/noise_stream.hpp"
 #include "drivers/sim/plant.hpp"
 #include "drivers/sim/plant_parameters.hpp"
+#include "drivers/sim/sampler.hpp"
 #include "drivers/sim/scenario.hpp"
 #include "drivers/sim/sim_camera.hpp"
 #include "drivers/sim/sim_joint_device.hpp"
@@ -81,11 +82,6 @@ class Simulator {
   const Scenario& scenario() const noexcept { return scenario_; }
 
  private:
-  struct Sampler {
-    double period = 0.0;
-    double next = 0.0;
-    bool due(double t) noexcept;
-  };
   void applyFaults(double t) noexcept;
   void writeInputs() noexcept;
   void sample(double t) noexcept;
