@@ -92,6 +92,35 @@ TEST_F(Pipeline, ATouchFeedsTheAdmittanceIntoTheCompliantTask) {
   EXPECT_TRUE(solver().report(roles().probe_compliant_pose).enabled);
 }
 
+// Docked and anchored, a navigation estimate that drifts (here 1 cm, a
+// minute of drift without position aiding) does not move the probe's
+// target relative to the steel: the kinematics keep the anchored pose and
+// the probe pose task sees no new error. The vehiclePose the attachment
+// checks read keeps following the navigation. Released, the kinematics
+// follow the navigation again.
+TEST_F(Pipeline, AnchoredTheNavigationDriftDoesNotMoveTheArmsTargets) {
+  tick();
+  const auto tip_frame = static_cast<std::size_t>(pipeline.model().roleFrame("probe_tip"));
+  const Eigen::Isometry3d tip = pipeline.data().oMf[tip_frame];
+  ASSERT_EQ(solver().setSetpoint(roles().probe_pose, tip), CommandResult::kOk);
+  ASSERT_EQ(solver().setEnabled(roles().probe_pose, true), CommandResult::kOk);
+  solver().completeTransitions();
+  pipeline.setAnchored(true);
+  tick();
+  EXPECT_TRUE(pipeline.state().anchored);
+  vehicle.navigation.sample_.position.y() += 0.01;
+  tick();
+  EXPECT_NEAR(pipeline.state().sensed.vehicle_pose.translation().y(), 5.01, 1e-12);
+  EXPECT_NEAR(pipeline.state().kinematic_pose.translation().y(), 5.0, 1e-12);
+  EXPECT_LT((pipeline.data().oMf[tip_frame].translation() - tip.translation()).norm(), 1e-9);
+  EXPECT_LT(solver().report(roles().probe_pose).error_norm, 1e-6);
+  // Not anchored, the same drift is a 1 cm error the arm would chase.
+  pipeline.setAnchored(false);
+  tick();
+  EXPECT_NEAR(pipeline.state().kinematic_pose.translation().y(), 5.01, 1e-12);
+  EXPECT_GT(solver().report(roles().probe_pose).error_norm, 0.009);
+}
+
 TEST_F(Pipeline, TheTickAllocatesNothingOnAnyMissionPath) {
   tick(10);
   const Eigen::Isometry3d tip =
