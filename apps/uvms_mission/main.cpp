@@ -323,6 +323,15 @@ int run(int argc, char** argv) {
   const uvms::mission::LoopResult result = loop.run();
   recorder.flushEvents();
   const double dt = runtime.controlPeriod();
+  uvms::apps::TreeEndRecord tree_end;
+  tree_end.time = sim.clock().now();
+  tree_end.depth = sim.plant().state().position.z();
+  tree_end.surfaced = tree_end.depth <= kSurfacedDepth;
+  tree_end.magnet_attached = sim.plant().magnet().attached();
+  // The simulator refuses a model without the piston joint (Simulator's constructor).
+  const auto piston = static_cast<std::size_t>(plant_model.findJoint("eca_piston"));
+  tree_end.piston = sim.plant().state().q[plant_model.joints[piston].q_index];
+  uvms::apps::AfterTreeRecord after_tree;
   // A mission that ended below the surface (time limit, or a recovery that
   // could not finish its ascent) leaves the thrusters off: the vehicle is
   // trimmed positively buoyant and floats up, the fail-safe of the vehicle.
@@ -334,6 +343,8 @@ int run(int argc, char** argv) {
     while (sim.plant().state().position.z() > kSurfacedDepth && sim.clock().now() < give_up) {
       sim.step(dt);
     }
+    after_tree.floated_up = true;
+    after_tree.duration = sim.clock().now() - tree_end.time;
   }
   const double end_time = sim.clock().now();
   const bool succeeded = result.status == uvms::bt::Status::Success;
@@ -348,6 +359,8 @@ int run(int argc, char** argv) {
   }
   summary.wall_time = wall.now() - wall_start;
   summary.final_depth = sim.plant().state().position.z();
+  summary.tree_end = tree_end;
+  summary.after_tree = after_tree;
   summary.surfaced = summary.final_depth <= kSurfacedDepth;
   summary.scenario = scenario_path;
   summary.seed = static_cast<long long>(scenario.seed);

@@ -70,6 +70,17 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
   json.key("p99").value(s.tick_cpu_p99);
   json.key("max").value(s.tick_cpu_max);
   json.endObject();
+  json.key("tree_end").beginObject();
+  json.key("time").value(s.tree_end.time);
+  json.key("depth").value(s.tree_end.depth);
+  json.key("surfaced").value(s.tree_end.surfaced);
+  json.key("magnet_attached").value(s.tree_end.magnet_attached);
+  json.key("piston").value(s.tree_end.piston);
+  json.endObject();
+  json.key("after_tree").beginObject();
+  json.key("floated_up").value(s.after_tree.floated_up);
+  json.key("duration").value(s.after_tree.duration);
+  json.endObject();
   const NavigationErrorRecord& nav = s.navigation;
   json.key("navigation").beginObject();
   json.key("samples").value(static_cast<double>(nav.samples));
@@ -124,6 +135,14 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
   }
   for (const std::string& error : s.errors) {
     out << "error: " << error << '\n';
+  }
+  out << "tree ended at " << s.tree_end.time << " s: depth " << std::setprecision(2)
+      << s.tree_end.depth << " m" << (s.tree_end.surfaced ? " (surfaced)" : " (below the surface)")
+      << ", magnet " << (s.tree_end.magnet_attached ? "ATTACHED" : "free") << ", piston "
+      << s.tree_end.piston << " m\n"
+      << std::setprecision(1);
+  if (s.after_tree.floated_up) {
+    out << "after the tree: thrusters off, floated up for " << s.after_tree.duration << " s\n";
   }
   out << "mission time " << s.mission_time << " s (" << s.wall_time << " s real), final depth "
       << std::setprecision(2) << s.final_depth << " m" << (s.surfaced ? " (surfaced)" : "") << '\n';

@@ -62,6 +62,24 @@ struct NavigationErrorRecord {
   double max_position_stddev = 0.0;  ///< [m] the filter's own horizontal one-sigma, largest
 };
 
+/// The vehicle when the tree ended (simulator ground truth), before anything
+/// the app does afterwards: what the mission itself achieved.
+struct TreeEndRecord {
+  double time = 0.0;             ///< [s] mission time the tree ended
+  double depth = 0.0;            ///< [m] of base_link
+  bool surfaced = false;         ///< depth within the surfaced limit
+  bool magnet_attached = false;  ///< the magnet still holds the structure
+  double piston = 0.0;           ///< [m] piston extension (0: retracted)
+};
+
+/// What happened after the tree ended: a vehicle left below the surface
+/// with its thrusters off floats up (positively buoyant), followed for a
+/// bounded time.
+struct AfterTreeRecord {
+  bool floated_up = false;  ///< the vehicle was followed floating up
+  double duration = 0.0;    ///< [s] of floating
+};
+
 /// Everything the summary reports.
 struct MissionSummary {
   std::string outcome = "failed";  ///< "succeeded" or "failed"
@@ -70,8 +88,12 @@ struct MissionSummary {
   double wall_time = 0.0;          ///< [s] real time the run took
   bool recovered = false;          ///< the Abort recovery ran
   std::string abort_cause;         ///< the failed phase and leaf that started it
+  /// At the end of the run, after the float-up (see tree_end for the state
+  /// the tree itself left).
   bool surfaced = false;
   double final_depth = 0.0;  ///< [m]
+  TreeEndRecord tree_end;
+  AfterTreeRecord after_tree;
   std::vector<PhaseRecord> phases;
   std::vector<ProbePointRecord> probe_points;
   int probe_points_planned = 0;

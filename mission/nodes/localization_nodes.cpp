@@ -1,4 +1,4 @@
-// LocalizeStructure, PopSetpoint, IsSetpointsStackEmpty.
+// LocalizeStructure, PopSetpoint, PushSetpoint, IsSetpointsStackEmpty.
 
 #include "mission/nodes/mission_nodes.hpp"
 #include "mission/nodes/node_support.hpp"
@@ -73,6 +73,25 @@ class PopSetpoint final : public bt::ActionNode {
   int popped_ = 0;
 };
 
+/// Puts a setpoint back on top of the stack: a point whose touches failed
+/// stays to be probed, so that the stack is not empty when probing ends.
+class PushSetpoint final : public bt::ActionNode {
+ public:
+  explicit PushSetpoint(const bt::NodeConfig& config) : ActionNode(config) {}
+
+ private:
+  Status onStart() override {
+    PoseStack* stack = getOutput<PoseStack>("stack");
+    const auto* setpoint = getInput<Eigen::Isometry3d>("setpoint");
+    if (stack == nullptr || setpoint == nullptr) {
+      return Status::Failure;
+    }
+    stack->push_back(*setpoint);
+    return Status::Success;
+  }
+  Status onRunning() override { return Status::Success; }
+};
+
 class IsSetpointsStackEmpty final : public bt::ConditionNode {
  public:
   explicit IsSetpointsStackEmpty(const bt::NodeConfig& config) : ConditionNode(config) {}
@@ -109,6 +128,11 @@ void registerLocalizationNodes(bt::NodeFactory& factory) {
       [](const bt::NodeConfig& c) {
         return std::make_unique<PopSetpoint>(c, c.bound<MissionBookkeeping>());
       }));
+  markInstantaneous(factory.registerAction(
+      "PushSetpoint", "pushes `setpoint` back on top of `stack` (a point left to probe)",
+      {inoutPort<PoseStack>("stack", "setpoint stack"),
+       inputPort<Eigen::Isometry3d>("setpoint", "the setpoint to put back")},
+      [](const bt::NodeConfig& c) { return std::make_unique<PushSetpoint>(c); }));
   factory.registerCondition<IsSetpointsStackEmpty>(
       "IsSetpointsStackEmpty", {inputPort<PoseStack>("stack", "setpoint stack")},
       "`stack` is empty");

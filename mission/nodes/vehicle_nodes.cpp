@@ -165,7 +165,11 @@ class TestAttachment final : public TimedAction {
 class Surface final : public TimedAction {
  public:
   Surface(const bt::NodeConfig& config, VehicleInterface& vehicle, TaskInterface& tasks)
-      : TimedAction(config), vehicle_(vehicle), tasks_(tasks), task_(resolveTask(config, tasks)) {}
+      : TimedAction(config),
+        vehicle_(vehicle),
+        tasks_(tasks),
+        task_(resolveTask(config, tasks)),
+        heading_task_(resolveTask(config, tasks, "heading_task")) {}
 
  private:
   Status onStart() override {
@@ -181,6 +185,15 @@ class Surface final : public TimedAction {
     }
     if (const CommandOutcome enabled = tasks_.setTaskEnabled(task_, true); !enabled) {
       return fail("enabling the position task refused: " + enabled.reason);
+    }
+    // The heading too: after docking the heading task is off (the vehicle
+    // velocity task held the vehicle), and a position task alone lets the
+    // vehicle turn as it rises.
+    if (const CommandOutcome set = tasks_.setTaskTarget(heading_task_, target); !set) {
+      return fail("heading target refused: " + set.reason);
+    }
+    if (const CommandOutcome enabled = tasks_.setTaskEnabled(heading_task_, true); !enabled) {
+      return fail("enabling the heading task refused: " + enabled.reason);
     }
     return Status::Running;
   }
@@ -199,6 +212,7 @@ class Surface final : public TimedAction {
   VehicleInterface& vehicle_;
   TaskInterface& tasks_;
   const TaskId task_;
+  const TaskId heading_task_;
   double depth_ = 0.0;
 };
 
@@ -255,6 +269,9 @@ void registerVehicleNodes(bt::NodeFactory& factory) {
        inputPort<double>("timeout", "[s]").withDefault(120.0),
        inputPort<std::string>("task", "the vehicle position task")
            .withDefault(std::string("auv_position"))
+           .literalOnly(),
+       inputPort<std::string>("heading_task", "the vehicle heading task")
+           .withDefault(std::string("auv_heading"))
            .literalOnly()},
       [](const bt::NodeConfig& c) {
         return std::make_unique<Surface>(c, c.bound<VehicleInterface>(), c.bound<TaskInterface>());

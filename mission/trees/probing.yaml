@@ -2,8 +2,11 @@
 # in front of it, touch it with the compliant pose task and the adaptive
 # admittance until pose and force are within tolerance, retreat. The touch is
 # retried once; the magnet attachment is checked reactively while touching.
-# RepeatUntilFailure ends when PopSetpoint finds the stack empty; the phase
-# succeeds only if every point was consumed and the vehicle is still attached.
+# RepeatUntilFailure ends when PopSetpoint finds the stack empty, or with the
+# first point whose touches all failed, which goes back on the stack: the
+# loop alone cannot tell the two apart (a failed last touch used to leave the
+# stack empty and pass). The phase succeeds only if every point was consumed
+# and the vehicle is still attached.
 trees:
   Probing:
     ports:
@@ -22,20 +25,26 @@ trees:
             - type: Sequence
               children:
                 - {type: PopSetpoint, ports: {stack: "{probes}", setpoint: "{point}"}}
-                - type: RetryUntilSuccessful
-                  ports: {num_attempts: 2}
+                - type: Fallback
                   children:
-                    - type: ReactiveSequence
+                    - type: RetryUntilSuccessful
+                      ports: {num_attempts: 2}
                       children:
-                        - {type: IsAttached, ports: {docked_pose: "{docked}", max_drift: 0.15}}
-                        - type: Sequence
+                        - type: ReactiveSequence
                           children:
-                            - type: GoToPose
-                              name: pre_touch
-                              ports: {task: bravo_ee_pose, target: "{point}", offset: [0, 0, -0.1], timeout: 40}
-                            - {type: GoToCompliantPose, ports: {target: "{point}", force: "{force}", timeout: 40}}
-                            - type: GoToPose
-                              name: retreat
-                              ports: {task: bravo_ee_pose, target: "{point}", offset: [0, 0, -0.1], timeout: 30}
+                            - {type: IsAttached, ports: {docked_pose: "{docked}", max_drift: 0.15}}
+                            - type: Sequence
+                              children:
+                                - type: GoToPose
+                                  name: pre_touch
+                                  ports: {task: bravo_ee_pose, target: "{point}", offset: [0, 0, -0.1], timeout: 40}
+                                - {type: GoToCompliantPose, ports: {target: "{point}", force: "{force}", timeout: 40}}
+                                - type: GoToPose
+                                  name: retreat
+                                  ports: {task: bravo_ee_pose, target: "{point}", offset: [0, 0, -0.1], timeout: 30}
+                    # Every touch failed: the point goes back, and the loop ends.
+                    - type: ForceFailure
+                      children:
+                        - {type: PushSetpoint, ports: {stack: "{probes}", setpoint: "{point}"}}
         - {type: IsSetpointsStackEmpty, ports: {stack: "{probes}"}}
         - {type: IsAttached, ports: {docked_pose: "{docked}", max_drift: 0.15}}

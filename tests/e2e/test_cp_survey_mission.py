@@ -82,6 +82,15 @@ def uncompensated_run(tmp_path_factory):
     return result, summary, read_log(log)
 
 
+def test_default_mission_ends_at_the_surface_by_its_own_tree(default_run):
+    # Surfaced by the Surface node, magnet released: not by the float-up
+    # that follows a tree that ended below the surface.
+    _, summary, _, _ = default_run
+    assert summary["tree_end"]["surfaced"] and not summary["after_tree"]["floated_up"]
+    assert not summary["tree_end"]["magnet_attached"]
+    assert summary["tree_end"]["piston"] < 0.005
+
+
 def test_default_mission_runs_every_phase_in_order(default_run):
     result, summary, _, _ = default_run
     assert summary["outcome"] == "succeeded", result.stdout
@@ -258,6 +267,8 @@ def test_a_lost_arm_holds_the_vehicle_names_the_device_and_floats_it_up(tmp_path
     assert summary["tick_faults"] > 0
     assert summary["first_fault"].startswith("device_fault (bravo: "), summary["first_fault"]
     assert summary["surfaced"], result.stdout
+    # The summary keeps what the tree left apart from what followed it.
+    assert summary["tree_end"]["surfaced"] == (not summary["after_tree"]["floated_up"])
     events = read_log(log)
     errors = [m.text for _, _, m in events
               if isinstance(m, uvms_lcm.mission_event_t) and m.kind == "error"]

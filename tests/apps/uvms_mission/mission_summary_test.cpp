@@ -30,6 +30,8 @@ MissionSummary example() {
   s.detachments = 1;
   s.errors = {"a \"quoted\" message"};
   s.log_path = "logs/uvms_mission_0001.lcmlog";
+  s.tree_end = {143.5, 7.5, false, true, 0.07};
+  s.after_tree = {true, 120.0};
   return s;
 }
 
@@ -53,6 +55,12 @@ TEST(MissionSummaryTest, JsonCarriesTheDocumentedFields) {
   EXPECT_EQ(json["magnet_events"][0]["probe_point"].as<int>(), 5);
   EXPECT_EQ(json["errors"][0].as<std::string>(), "a \"quoted\" message");
   EXPECT_EQ(json["log_path"].as<std::string>(), "logs/uvms_mission_0001.lcmlog");
+  // What the tree left, apart from what followed it.
+  EXPECT_DOUBLE_EQ(json["tree_end"]["depth"].as<double>(), 7.5);
+  EXPECT_FALSE(json["tree_end"]["surfaced"].as<bool>());
+  EXPECT_TRUE(json["tree_end"]["magnet_attached"].as<bool>());
+  EXPECT_TRUE(json["after_tree"]["floated_up"].as<bool>());
+  EXPECT_DOUBLE_EQ(json["after_tree"]["duration"].as<double>(), 120.0);
 }
 
 TEST(MissionSummaryTest, PrintedSummaryNamesOutcomeCauseAndLog) {
@@ -62,7 +70,9 @@ TEST(MissionSummaryTest, PrintedSummaryNamesOutcomeCauseAndLog) {
   for (const char* expected :
        {"localize", "probe points: 1 of 6", "#1  probed", "1 detachment(s)",
         "detached (moment) during probe (point 5)", "outcome: failed",
-        "recovery: phase probe failed", "log: logs/uvms_mission_0001.lcmlog"}) {
+        "recovery: phase probe failed", "log: logs/uvms_mission_0001.lcmlog",
+        "tree ended at 143.5 s: depth 7.50 m (below the surface), magnet ATTACHED",
+        "after the tree: thrusters off, floated up for 120.0 s"}) {
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
   }
 }

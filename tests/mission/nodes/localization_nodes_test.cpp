@@ -59,5 +59,19 @@ TEST(SetPhase, ReportsThePhase) {
   EXPECT_EQ(h.robot.phases, (std::vector<std::string>{"dock"}));
 }
 
+// A point put back goes on top, where the next PopSetpoint takes it.
+TEST(PushSetpoint, PutsThePointBackOnTop) {
+  Harness h(
+      "trees:\n  T:\n    ports: {probes: {type: pose_stack}}\n    root:\n      type: Sequence\n"
+      "      children:\n"
+      "        - {type: PopSetpoint, ports: {stack: \"{probes}\", setpoint: \"{point}\"}}\n"
+      "        - {type: PushSetpoint, ports: {stack: \"{probes}\", setpoint: \"{point}\"}}\n");
+  h.tree->blackboard().set("probes", PoseStack{at(1), at(2)});
+  EXPECT_EQ(h.tick(), Status::Success);
+  const auto* probes = h.tree->blackboard().get<PoseStack>("probes");
+  ASSERT_EQ(probes->size(), 2U);
+  EXPECT_DOUBLE_EQ(probes->back().translation().x(), 2.0);
+}
+
 }  // namespace
 }  // namespace uvms::mission

@@ -77,5 +77,17 @@ TEST(Surface, KeepsTheHorizontalPoseAndRisesToTheDepth) {
   EXPECT_EQ(h.tick(), Status::Success);
 }
 
+// Docked, the heading task was switched off; rising, the vehicle holds the
+// heading it has (the node says so), so the node turns the task back on.
+TEST(Surface, HoldsTheHeadingItSaysItHolds) {
+  Harness h(singleNodeTree("{type: Surface, ports: {depth: 0.5}}"));
+  h.robot.enabled["auv_heading"] = false;
+  h.robot.vehicle =
+      Eigen::Translation3d(3, 4, 12) * Eigen::AngleAxisd(-2.0, Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(h.tick(), Status::Running);
+  EXPECT_TRUE(h.robot.enabled.at("auv_heading"));
+  EXPECT_TRUE(h.robot.targets.at("auv_heading").linear().isApprox(h.robot.vehicle.linear()));
+}
+
 }  // namespace
 }  // namespace uvms::mission

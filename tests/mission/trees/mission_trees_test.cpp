@@ -57,5 +57,55 @@ TEST(MissionTrees, ALocalizationFailureRunsTheAbortAndFails) {
   EXPECT_DOUBLE_EQ(robot.piston_command, 0.0);  // magnet retracted in the abort
 }
 
+// The probing phase alone on three points whose touches settle, except at
+// the point `failing` (1-based; 0: none), which never settles. Returns the
+// phase's status and the points it reached.
+std::pair<Status, std::vector<int>> probe(int failing) {
+  const std::string yaml =
+      "include: [" UVMS_SOURCE_DIR
+      "/mission/trees/probing.yaml]\n"
+      "main_tree: T\n"
+      "trees:\n"
+      "  T:\n"
+      "    ports: {probes: {type: pose_stack, direction: inout}, docked: {type: pose, "
+      "direction: input}}\n"
+      "    root: {type: SubTree, tree: Probing, ports: {probes: \"{probes}\", "
+      "docked: \"{docked}\"}}\n";
+  testing::FakeRobot robot;
+  ManualClock clock;
+  bt::NodeFactory factory;
+  registerMissionNodes(factory);
+  const auto tree =
+      bt::buildTree(bt::parseDocument(yaml, "probe_test.yaml"), factory, clock, robot.bindings());
+  tree->blackboard().set("probes", bt::PoseStack(3, Eigen::Isometry3d::Identity()));
+  tree->blackboard().set("docked", Eigen::Isometry3d::Identity());
+  robot.contact.force = 20.0;
+  Status status = Status::Running;
+  for (int tick = 0; tick < 5000 && status == Status::Running; ++tick) {
+    const bool fails = static_cast<int>(robot.probe_points.size()) == failing;
+    robot.contact.settled_time = fails ? 0.0 : 10.0;
+    clock.advance(0.1);
+    status = tree->tick();
+  }
+  return {status, robot.probe_points};
+}
+
+TEST(MissionTrees, ProbingSucceedsWhenEveryPointIsTouched) {
+  const auto [status, points] = probe(0);
+  EXPECT_EQ(status, Status::Success);
+  EXPECT_EQ(points, (std::vector<int>{1, 2, 3}));
+}
+
+// A failed touch fails the probing wherever it happens: in the middle, and
+// at the last point, where the stack is already empty (a loop that ended on
+// the first failure used to pass then).
+TEST(MissionTrees, AFailedTouchFailsTheProbingTheLastPointIncluded) {
+  for (int failing : {2, 3}) {
+    const auto [status, points] = probe(failing);
+    EXPECT_EQ(status, Status::Failure) << "failing point " << failing;
+    EXPECT_EQ(static_cast<int>(points.size()), failing);
+  }
+}
+
 }  // namespace
 }  // namespace uvms::mission
