@@ -9,6 +9,13 @@
 #include "mission/bt/node.hpp"
 
 namespace uvms::apps {
+namespace {
+
+// Contact begins at this share of the desired force: below it the probe is
+// still arriving (the FT's noise is 0.25 N, 1.25 % of 20 N).
+constexpr double kContactFraction = 0.1;
+
+}  // namespace
 
 MissionMonitor::MissionMonitor(double force_tolerance, double settle_window, double control_period,
                                std::ostream* progress)
@@ -92,6 +99,12 @@ void MissionMonitor::recordTick(const MonitorTick& tick) {
     window_size_ = 0;
     ProbePointRecord& record = point(touch_point_);
     squared_error_sum_ = record.rms_error * record.rms_error * record.samples;
+    contact_squared_error_sum_ =
+        record.contact_rms_error * record.contact_rms_error * record.contact_samples;
+    contact_in_band_ = static_cast<int>(
+        std::lround(record.in_band_fraction * static_cast<double>(record.contact_samples)));
+    contact_start_ = -1.0;
+    record.time_to_band = -1.0;
     ++record.attempts;
     record.desired_force = tick.desired_force;
   } else if (!tick.touching && touching_) {
@@ -106,7 +119,23 @@ void MissionMonitor::recordTick(const MonitorTick& tick) {
   // The error is tracked from the first entry into the band: before it, the
   // probe is still travelling to the surface and the force rising, which
   // says how far the pre-touch pose was, not how well force is controlled.
-  tracking_ = tracking_ || std::abs(error) <= force_tolerance_;
+  const bool in_band = std::abs(error) <= force_tolerance_;
+  if (contact_start_ < 0.0 && tick.force >= kContactFraction * tick.desired_force) {
+    contact_start_ = tick.time;
+  }
+  if (contact_start_ >= 0.0) {
+    ++record.contact_samples;
+    contact_squared_error_sum_ += error * error;
+    contact_in_band_ += in_band ? 1 : 0;
+    record.contact_rms_error = std::sqrt(contact_squared_error_sum_ / record.contact_samples);
+    record.in_band_fraction =
+        static_cast<double>(contact_in_band_) / static_cast<double>(record.contact_samples);
+    record.overshoot = std::max(record.overshoot, tick.force - tick.desired_force);
+    if (in_band && record.time_to_band < 0.0) {
+      record.time_to_band = tick.time - contact_start_;
+    }
+  }
+  tracking_ = tracking_ || in_band;
   if (tracking_) {
     ++record.samples;
     squared_error_sum_ += error * error;

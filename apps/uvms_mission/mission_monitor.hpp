@@ -97,6 +97,9 @@ class MissionMonitor final : public bt::Observer {
   int touch_point_ = 0;
   bool tracking_ = false;  // the force has reached the band once in this touch
   double squared_error_sum_ = 0.0;
+  double contact_squared_error_sum_ = 0.0;
+  int contact_in_band_ = 0;
+  double contact_start_ = -1.0;  // [s] this touch's first contact, < 0 before it
   // (time, force) of the settle window, oldest first: a ring preallocated
   // for the window at the control rate.
   std::vector<std::pair<double, double>> window_;

@@ -46,6 +46,11 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
     json.key("settled_min").value(p.settled_min);
     json.key("settled_max").value(p.settled_max);
     json.key("within_band").value(p.within_band);
+    json.key("contact_samples").value(p.contact_samples);
+    json.key("contact_rms_error").value(p.contact_rms_error);
+    json.key("overshoot").value(p.overshoot);
+    json.key("time_to_band").value(p.time_to_band);
+    json.key("in_band_fraction").value(p.in_band_fraction);
     json.endObject();
   }
   json.endArray();
@@ -117,6 +122,9 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
         << "] (desired " << p.desired_force << " +- " << p.force_tolerance << ")"
         << (p.within_band ? " in band" : " OUT OF BAND") << ", rms error " << p.rms_error
         << " N, peak " << p.peak_force << " N, " << p.attempts << " touch(es)\n"
+        << "      over the contact: rms error " << p.contact_rms_error << " N, overshoot "
+        << p.overshoot << " N, " << std::setprecision(1) << p.time_to_band << " s to the band, "
+        << std::setprecision(0) << p.in_band_fraction * 100.0 << " % in band\n"
         << std::setprecision(1);
   }
   out << "magnet: " << s.detachments << " detachment(s)\n";

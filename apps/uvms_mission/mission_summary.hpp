@@ -35,6 +35,16 @@ struct ProbePointRecord {
   double settled_min = 0.0;   ///< [N]
   double settled_max = 0.0;   ///< [N]
   bool within_band = false;   ///< settled_min and settled_max inside desired +- tolerance
+  // Judged over the whole contact, not over the touch's own end condition
+  // (1 s inside the band): "contact" is every control tick of a touch from
+  // the first at which the force reached 10 % of the desired force.
+  int contact_samples = 0;
+  double contact_rms_error = 0.0;  ///< [N] of force - desired over the contact
+  double overshoot = 0.0;          ///< [N] peak force above the desired one (0 if none)
+  /// [s] from first contact to first entry into the band, the last touch's
+  /// (negative: never entered)
+  double time_to_band = -1.0;
+  double in_band_fraction = 0.0;  ///< of the contact ticks, inside desired +- tolerance
 };
 
 /// A magnet attachment or detachment (simulator ground truth).

@@ -82,6 +82,21 @@ def uncompensated_run(tmp_path_factory):
     return result, summary, read_log(log)
 
 
+# docs/mission.md, "Touch metrics": fixed before any run measured them.
+TOUCH_THRESHOLDS = {"contact_rms_error": 4.0, "overshoot": 6.0, "time_to_band": 3.0,
+                    "in_band_fraction": 0.5}
+
+
+def test_default_mission_touches_meet_the_whole_contact_thresholds(default_run):
+    _, summary, _, _ = default_run
+    for p in summary["probe_points"]:
+        assert p["contact_samples"] > 100, p
+        assert p["contact_rms_error"] <= TOUCH_THRESHOLDS["contact_rms_error"], p
+        assert p["overshoot"] <= TOUCH_THRESHOLDS["overshoot"], p
+        assert 0.0 <= p["time_to_band"] <= TOUCH_THRESHOLDS["time_to_band"], p
+        assert p["in_band_fraction"] >= TOUCH_THRESHOLDS["in_band_fraction"], p
+
+
 def test_default_mission_ends_at_the_surface_by_its_own_tree(default_run):
     # Surfaced by the Surface node, magnet released: not by the float-up
     # that follows a tree that ended below the surface.

@@ -82,6 +82,16 @@ def variation(seed, scenario, nav_scale_range):
     ] + navigation_overrides(scenario["noise"]["navigation"], rng.uniform(*nav_scale_range))
 
 
+# Touch acceptance thresholds of docs/mission.md ("Touch metrics"), fixed
+# before any campaign measured them: (key, limit, the point passes when).
+TOUCH_THRESHOLDS = [
+    ("contact_rms_error", 4.0, lambda value, limit: value <= limit),
+    ("overshoot", 6.0, lambda value, limit: value <= limit),
+    ("time_to_band", 3.0, lambda value, limit: 0.0 <= value <= limit),
+    ("in_band_fraction", 0.5, lambda value, limit: value >= limit),
+]
+
+
 def run_one(mission, out, seed, overrides, extra):
     summary = os.path.join(out, f"seed_{seed:04d}.json")
     log = os.path.join(out, f"seed_{seed:04d}.lcmlog")
@@ -157,6 +167,11 @@ def main():
         "points_probed": len(points),
         "points_within_band": sum(1 for p in points if p["within_band"]),
         "force_rms_error": percentiles([p["rms_error"] for p in points]),
+        "touch_metrics": {key: percentiles([p[key] for p in points]) for key, _, _ in
+                          TOUCH_THRESHOLDS},
+        "touch_threshold_failures": {
+            key: sum(1 for p in points if not passes(p[key], limit))
+            for key, limit, passes in TOUCH_THRESHOLDS},
         "settled_force_error": percentiles(
             [abs(p["settled_mean"] - p["desired_force"]) for p in points]),
         "navigation": {
@@ -179,6 +194,10 @@ def main():
           f"{report['points_within_band']}/{report['points_probed']} probed points in band")
     line("force RMS error", report["force_rms_error"], "N")
     line("settled force error", report["settled_force_error"], "N")
+    for key, limit, _ in TOUCH_THRESHOLDS:
+        line(key.replace("_", " "), report["touch_metrics"][key], "")
+        print(f"  {'':<22} {report['touch_threshold_failures'][key]} of "
+              f"{report['points_probed']} points break the threshold {limit}")
     nav = report["navigation"]
     line("nav position RMS", {k: v * 100 for k, v in nav["position_error_rms"].items()}, "cm")
     line("nav position max", {k: v * 100 for k, v in nav["position_error_max"].items()}, "cm")

@@ -73,6 +73,36 @@ TEST(MissionMonitorTest, TouchStatisticsFollowTheirDefinitions) {
   EXPECT_FALSE(point.probed);  // only the tree's GoToCompliantPose says so
 }
 
+// The contact metrics judge the whole contact, not the touch's own end
+// condition: a touch that arrives (0.5 s under 2 N: not yet contact),
+// overshoots to 26 N for 0.5 s, then holds 20 N for 1 s (what ends a touch).
+// Contact from the first tick at 2 N (10 % of the desired force).
+TEST(MissionMonitorTest, ContactMetricsCoverTheWholeContactFromFirstContact) {
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
+  monitor.recordTick(tick(0.0, "probe", 1, false, 0.0));
+  double time = 1.0;
+  const auto run = [&](int ticks, double force) {
+    for (int i = 0; i < ticks; ++i, time += kDt) {
+      monitor.recordTick(tick(time, "probe", 1, true, force));
+    }
+  };
+  run(50, 1.0);  // approaching: not contact
+  const double contact = time;
+  run(50, 26.0);  // overshoot, out of the band
+  const double band = time;
+  run(100, 20.0);
+  monitor.recordTick(tick(time, "probe", 1, false, 0.0));
+  const ProbePointRecord& point = monitor.finish(time).probe_points.at(0);
+  EXPECT_EQ(point.contact_samples, 150);
+  EXPECT_NEAR(point.contact_rms_error, std::sqrt(50.0 * 36.0 / 150.0), 1e-9);
+  EXPECT_DOUBLE_EQ(point.overshoot, 6.0);
+  EXPECT_NEAR(point.time_to_band, band - contact, 1e-9);
+  EXPECT_NEAR(point.in_band_fraction, 100.0 / 150.0, 1e-12);
+  // The end condition's own figures say nothing of the overshoot.
+  EXPECT_TRUE(point.within_band);
+  EXPECT_DOUBLE_EQ(point.settled_mean, 20.0);
+}
+
 TEST(MissionMonitorTest, ASpikeInTheSettledWindowPutsThePointOutOfBand) {
   MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
   for (int i = 0; i < 200; ++i) {
