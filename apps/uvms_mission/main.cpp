@@ -4,6 +4,7 @@
 // loop: control tick, tree tick, telemetry, monitor), then writes the
 // summary.
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -385,6 +386,10 @@ int run(int argc, char** argv) {
   if (const std::size_t refused = recorder.refusedEvents() + telemetry.refused(); refused > 0) {
     summary.errors.push_back(std::to_string(refused) +
                              " telemetry sample(s) or event(s) refused by the publisher");
+  }
+  if (const std::uint64_t lost = sim.navigationSensors().overflows(); lost > 0) {
+    summary.errors.push_back(std::to_string(lost) +
+                             " simulated navigation sample(s) lost: too many in flight");
   }
   if (nav_recorder && (!nav_recorder->flush() || nav_recorder->failures() > 0)) {
     summary.errors.push_back("the navigation recording lost " +

@@ -37,10 +37,7 @@ FilteredNavigationConfig FilteredNavigationConfig::fromConfig(const ConfigNode& 
 FilteredNavigation::FilteredNavigation(NavigationSensors& sensors,
                                        const navigation::NavigationFilterConfig& filter,
                                        const FilteredNavigationConfig& config)
-    : sensors_(sensors), config_(config), filter_(filter) {
-  health_.state = DeviceState::kOffline;
-  health_.reason = "not started";
-}
+    : sensors_(sensors), config_(config), filter_(filter) {}
 
 FilteredNavigation::FilteredNavigation(NavigationSensors& sensors, const ConfigNode& navigation)
     : FilteredNavigation(sensors,

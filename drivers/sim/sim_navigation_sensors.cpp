@@ -43,22 +43,6 @@ double periodOf(const SensorTiming& timing) {
 
 }  // namespace
 
-const char* toString(NavigationSensor sensor) noexcept {
-  switch (sensor) {
-    case NavigationSensor::kIns:
-      return "ins";
-    case NavigationSensor::kDvl:
-      return "dvl";
-    case NavigationSensor::kPressure:
-      return "pressure";
-    case NavigationSensor::kGps:
-      return "gps";
-    case NavigationSensor::kCount:
-      break;
-  }
-  return "unknown";
-}
-
 DriverSettings driverSettings(const ConfigNode& navigation) {
   const NavSensorsConfig sensors = NavSensorsConfig::fromConfig(navigation["sensors"]);
   DriverSettings out;
@@ -115,13 +99,29 @@ SimNavigationSensors::SimNavigationSensors(const NavigationSensorParameters& par
 }
 
 template <class Sample>
-void SimNavigationSensors::send(Wire<Sample>& wire, NavigationSensor sensor, double arrival,
+void SimNavigationSensors::send(Wire<Sample>& wire, Output output, double arrival,
                                 const Sample& sample) noexcept {
   if (wire.size == wire.items.size()) {
     ++overflows_;
     return;
   }
-  wire.items[wire.size++] = InFlight<Sample>{arrival, static_cast<int>(sensor), sample};
+  wire.items[wire.size++] = InFlight<Sample>{arrival, output, sample};
+}
+
+double SimNavigationSensors::driverLatency(Output output) const noexcept {
+  switch (output) {
+    case Output::kImu:
+      return driver_.latency[static_cast<std::size_t>(NavigationSensor::kIns)];
+    case Output::kAttitude:
+      return driver_.attitude_latency;
+    case Output::kDvl:
+      return driver_.latency[static_cast<std::size_t>(NavigationSensor::kDvl)];
+    case Output::kPressure:
+      return driver_.latency[static_cast<std::size_t>(NavigationSensor::kPressure)];
+    case Output::kGps:
+      return driver_.latency[static_cast<std::size_t>(NavigationSensor::kGps)];
+  }
+  return 0.0;
 }
 
 void SimNavigationSensors::measure(
@@ -170,7 +170,7 @@ void SimNavigationSensors::measureIns(double t, const PlantState& state, bool up
                            gaussian3(imu_noise_, errors_.gyro_noise);
     imu.specific_force = mount.rotation.transpose() * force_body + accel_bias_ +
                          gaussian3(imu_noise_, errors_.accel_noise);
-    send(imu_wire_, NavigationSensor::kIns, t + parameters_.imu.latency, imu);
+    send(imu_wire_, Output::kImu, t + parameters_.imu.latency, imu);
 
     // The INS's attitude output: its error is mostly slow (the INS's own
     // filter), with a heading offset for the run.
@@ -181,7 +181,7 @@ void SimNavigationSensors::measureIns(double t, const PlantState& state, bool up
     navigation::AttitudeSample attitude;
     attitude.stamp = t;
     attitude.orientation = Eigen::Quaterniond(error * rotation * mount.rotation).normalized();
-    send(aiding_wire_, NavigationSensor::kIns, t + parameters_.imu.latency,
+    send(aiding_wire_, Output::kAttitude, t + parameters_.imu.latency,
          navigation::AidingSample(attitude));
   }
   has_previous_imu_ = true;
@@ -205,8 +205,7 @@ void SimNavigationSensors::measureDvl(double t, const PlantState& state, bool up
                    gaussian3(dvl_noise_, errors_.dvl_velocity_noise);
     dvl.altitude = altitude + dvl_noise_.gaussian(errors_.dvl_altitude_noise);
   }
-  send(aiding_wire_, NavigationSensor::kDvl, t + parameters_.dvl.latency,
-       navigation::AidingSample(dvl));
+  send(aiding_wire_, Output::kDvl, t + parameters_.dvl.latency, navigation::AidingSample(dvl));
 }
 
 void SimNavigationSensors::measurePressure(double t, const PlantState& state, bool up) noexcept {
@@ -217,7 +216,7 @@ void SimNavigationSensors::measurePressure(double t, const PlantState& state, bo
   depth.stamp = t;
   depth.depth = pointPosition(state, parameters_.pressure_mount.lever_arm).z() + depth_bias_ +
                 pressure_noise_.gaussian(errors_.depth_noise);
-  send(aiding_wire_, NavigationSensor::kPressure, t + parameters_.pressure.latency,
+  send(aiding_wire_, Output::kPressure, t + parameters_.pressure.latency,
        navigation::AidingSample(depth));
 }
 
@@ -233,40 +232,42 @@ void SimNavigationSensors::measureGps(double t, const PlantState& state, bool up
   fix.position.y() += gps_noise_.gaussian(errors_.gps_noise);
   fix.stddev = Eigen::Vector3d::Constant(driver_.gps_fix_stddev);
   fix.has_down = false;
-  send(aiding_wire_, NavigationSensor::kGps, t + parameters_.gps.latency,
-       navigation::AidingSample(fix));
+  send(aiding_wire_, Output::kGps, t + parameters_.gps.latency, navigation::AidingSample(fix));
 }
 
-void SimNavigationSensors::poll(double now, ImuQueue& imu, AidingQueue& aiding) noexcept {
+namespace {
+
+void setStamp(navigation::ImuSample& sample, double stamp) noexcept {
+  sample.stamp = stamp;
+}
+
+void setStamp(navigation::AidingSample& sample, double stamp) noexcept {
+  std::visit([stamp](auto& s) noexcept { s.stamp = stamp; }, sample);
+}
+
+}  // namespace
+
+template <class Sample, class Queue>
+void SimNavigationSensors::deliver(Wire<Sample>& wire, double now, Queue& queue) noexcept {
   // Arrivals within the simulator's rounding of `now` count as arrived.
   constexpr double kSlack = 1e-9;
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < imu_wire_.size; ++i) {
-    InFlight<navigation::ImuSample>& item = imu_wire_.items[i];
+  for (std::size_t i = 0; i < wire.size; ++i) {
+    InFlight<Sample>& item = wire.items[i];
     if (item.arrival <= now + kSlack) {
       // A driver stamps with the time it read the sample, minus its latency.
-      item.sample.stamp = now - driver_.latency[static_cast<std::size_t>(item.sensor)];
-      (void)imu.push(item.sample);  // a full queue counts the loss itself
+      setStamp(item.sample, now - driverLatency(item.output));
+      (void)queue.push(item.sample);  // a full queue counts the loss itself
     } else {
-      imu_wire_.items[kept++] = item;
+      wire.items[kept++] = item;
     }
   }
-  imu_wire_.size = kept;
-  kept = 0;
-  for (std::size_t i = 0; i < aiding_wire_.size; ++i) {
-    InFlight<navigation::AidingSample>& item = aiding_wire_.items[i];
-    if (item.arrival <= now + kSlack) {
-      const double latency = std::holds_alternative<navigation::AttitudeSample>(item.sample)
-                                 ? driver_.attitude_latency
-                                 : driver_.latency[static_cast<std::size_t>(item.sensor)];
-      const double stamp = now - latency;
-      std::visit([stamp](auto& s) noexcept { s.stamp = stamp; }, item.sample);
-      (void)aiding.push(item.sample);
-    } else {
-      aiding_wire_.items[kept++] = item;
-    }
-  }
-  aiding_wire_.size = kept;
+  wire.size = kept;
+}
+
+void SimNavigationSensors::poll(double now, ImuQueue& imu, AidingQueue& aiding) noexcept {
+  deliver(imu_wire_, now, imu);
+  deliver(aiding_wire_, now, aiding);
 }
 
 }  // namespace uvms::drivers::sim

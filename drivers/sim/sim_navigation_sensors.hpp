@@ -77,10 +77,13 @@ class SimNavigationSensors final : public NavigationSensors {
   std::uint64_t overflows() const noexcept { return overflows_; }
 
  private:
+  /// What a sample came out of: it decides the latency the driver stamps
+  /// it with (the INS's attitude output has its own).
+  enum class Output : int { kImu, kAttitude, kDvl, kPressure, kGps };
   template <class Sample>
   struct InFlight {
     double arrival = 0.0;
-    int sensor = 0;
+    Output output = Output::kImu;
     Sample sample;
   };
   template <class Sample>
@@ -89,8 +92,11 @@ class SimNavigationSensors final : public NavigationSensors {
     std::size_t size = 0;
   };
   template <class Sample>
-  void send(Wire<Sample>& wire, NavigationSensor sensor, double arrival,
-            const Sample& sample) noexcept;
+  void send(Wire<Sample>& wire, Output output, double arrival, const Sample& sample) noexcept;
+  /// Moves what has arrived by `now` into `queue`, stamped as a driver would.
+  template <class Sample, class Queue>
+  void deliver(Wire<Sample>& wire, double now, Queue& queue) noexcept;
+  double driverLatency(Output output) const noexcept;
 
   void measureIns(double t, const PlantState& state, bool up) noexcept;
   void measureDvl(double t, const PlantState& state, bool up) noexcept;
@@ -121,9 +127,6 @@ class SimNavigationSensors final : public NavigationSensors {
   Wire<navigation::AidingSample> aiding_wire_;
   std::uint64_t overflows_ = 0;
 };
-
-/// "ins", "dvl", "pressure", "gps".
-const char* toString(NavigationSensor sensor) noexcept;
 
 /// The vehicle drivers' settings from the `sensors` map of a navigation.yaml
 /// root (its `imu` and `ahrs` are the INS's two outputs; a sensor it does not
