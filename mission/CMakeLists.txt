@@ -5,5 +5,6 @@
 # control stack (runtime/).
 add_subdirectory(bt)
 add_subdirectory(nodes)
-uvms_library(uvms_mission ALIAS mission DEPS uvms::mission_nodes uvms::bt uvms::vision uvms::core)
+uvms_library(uvms_mission ALIAS mission DEPS uvms::mission_nodes uvms::bt uvms::vision uvms::core
+  Threads::Threads)
 add_subdirectory(runtime)

@@ -26,6 +26,8 @@ class JsonWriter {
   JsonWriter& value(double number);
   JsonWriter& value(int number);
   JsonWriter& value(bool flag);
+  /// JSON null (an absent record).
+  JsonWriter& null();
   JsonWriter& value(const std::string& text);
   JsonWriter& value(const char* text) { return value(std::string(text)); }
   JsonWriter& value(const std::vector<std::string>& texts);

@@ -23,9 +23,9 @@
 #include <thread>
 #include <vector>
 
-#include "apps/telemetry/bounded_queue.hpp"
 #include "apps/telemetry/telemetry_config.hpp"
 #include "apps/telemetry/telemetry_payload.hpp"
+#include "libuvms/common/bounded_queue.hpp"
 
 namespace lcm {
 class LCM;

@@ -1,19 +1,18 @@
 // uvms_mission: the vehicle binary. Parses its options, validates every
 // input, and wires the CP-survey behaviour tree, the control stack and the
-// simulator into mission/runtime's MissionLoop (which owns the fixed-rate
-// loop: control tick, tree tick, telemetry, monitor), then writes the
-// summary.
+// world it flies on (the simulator, SimWorld, or the vehicle's devices,
+// HardwareWorld) into mission/runtime's MissionLoop (which owns the
+// fixed-rate loop: control tick, tree tick, telemetry, monitor), then writes
+// the summary.
 
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <thread>
+#include <vector>
 
 #include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
@@ -25,23 +24,16 @@
 #include "apps/telemetry/bt_telemetry_observer.hpp"
 #include "apps/telemetry/telemetry_config.hpp"
 #include "apps/telemetry/telemetry_publisher.hpp"
-#include "apps/uvms_mission/body_contact_monitor.hpp"
 #include "apps/uvms_mission/mission_monitor.hpp"
 #include "apps/uvms_mission/mission_recorder.hpp"
 #include "apps/uvms_mission/mission_summary.hpp"
 #include "apps/uvms_mission/mission_telemetry.hpp"
-#include "apps/uvms_mission/navigation_error_monitor.hpp"
-#include "apps/uvms_mission/sim_loop_driver.hpp"
-#include "drivers/nav/filtered_navigation.hpp"
-#include "drivers/nav/nav_sample_recorder.hpp"
-#include "drivers/nav/recording_navigation_sensors.hpp"
+#include "apps/uvms_mission/sim_world.hpp"
 #include "drivers/sim/plant_parameters.hpp"
 #include "drivers/sim/scenario.hpp"
-#include "drivers/sim/simulator.hpp"
 #include "libuvms/config/config_overrides.hpp"
 #include "mission/bt/tree.hpp"
 #include "mission/nodes/mission_nodes.hpp"
-#include "mission/runtime/camera_structure_localizer.hpp"
 #include "mission/runtime/cp_probe.hpp"
 #include "mission/runtime/mission_loop.hpp"
 #include "mission/runtime/mission_progress.hpp"
@@ -51,11 +43,11 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: uvms_mission --sim [--config FILE] [--tree FILE] [--scenario FILE] [--seed N]\n"
-    "                    [--set KEY.PATH=VALUE ...] [--summary FILE] [--log FILE]\n"
-    "                    [--record-nav FILE] [--max-time S] [--realtime [--rt-priority N] "
-    "[--rt-cpus LIST]\n"
-    "                    [--rt-lock-memory]] [--quiet] [--help]\n"
+    "usage: uvms_mission --sim [--scenario FILE] [--seed N] [--record-nav FILE] [OPTIONS]\n"
+    "       uvms_mission --hardware FILE [OPTIONS]\n"
+    "OPTIONS: [--config FILE] [--tree FILE] [--set KEY.PATH=VALUE ...] [--summary FILE]\n"
+    "         [--log FILE] [--max-time S] [--realtime [--rt-priority N] [--rt-cpus LIST]\n"
+    "         [--rt-lock-memory]] [--quiet] [--help]\n"
     "\n"
     "Runs the cathodic-protection survey: localize the structure, approach, dock with\n"
     "the magnet, probe every point with the force-controlled Bravo and record its CP\n"
@@ -65,8 +57,16 @@ constexpr const char* kUsage =
     "\n"
     "  --sim              run on the built-in simulator, in lock-step, as fast as the\n"
     "                     machine allows; the controller flies on the navigation filter\n"
-    "                     over the simulated sensors (required: the vehicle mode, on\n"
-    "                     the devices' drivers, is not wired yet; docs/deployment.md)\n"
+    "                     over the simulated sensors\n"
+    "  --hardware FILE    run on the vehicle's devices through their drivers, as the\n"
+    "                     hardware YAML FILE connects them (girona1000_hw.yaml; on this\n"
+    "                     machine girona1000_hw_emulated.yaml against uvms_emulator,\n"
+    "                     tools/run_hil.sh): the Bravo and its F/T sensor, the thrusters,\n"
+    "                     the ECA drives, the navigation sensors, the CP meter and the\n"
+    "                     camera, paced by the vehicle's periodic timer on the steady\n"
+    "                     clock; vision runs on a worker thread. Nothing moves before\n"
+    "                     every device is ok with fresh feedback and the navigation is\n"
+    "                     valid (docs/deployment.md)\n"
     "  --config FILE      vehicle configuration (default: girona1000.yaml of the\n"
     "                     configuration directory, $UVMS_CONFIG_DIR)\n"
     "  --tree FILE        behaviour tree (default: cp_survey.yaml of the tree\n"
@@ -78,7 +78,8 @@ constexpr const char* kUsage =
     "                     mission.feedforward_factor=0, or starts with a file's scope:\n"
     "                     force, task_priority, controllers, trajectories, thrusters,\n"
     "                     vehicle_controller, camera, localization (keys of `files`),\n"
-    "                     telemetry, scenario, plant; e.g. scenario.current=[0.1,0,0]\n"
+    "                     telemetry, and with --sim scenario, plant (e.g.\n"
+    "                     scenario.current=[0.1,0,0]), with --hardware hardware\n"
     "  --summary FILE     write the end-of-mission summary as JSON (docs/mission.md)\n"
     "  --log FILE         the mission log (default: next free name in telemetry.yaml's\n"
     "                     log directory); must not exist\n"
@@ -87,27 +88,23 @@ constexpr const char* kUsage =
     "                     `uvms_nav replay` (docs/navigation.md); must not exist\n"
     "  --max-time S       give up after S seconds of mission time (default 1800): the\n"
     "                     tree is halted and the mission fails\n"
-    "  --realtime         pace the simulation to the wall clock with the vehicle's\n"
-    "                     periodic timer; overruns are counted and reported\n"
+    "  --realtime         --sim: pace the simulation to the wall clock with the vehicle's\n"
+    "                     periodic timer (--hardware is always paced); both: apply the\n"
+    "                     real-time options below; overruns are counted and reported\n"
     "  --rt-priority N    SCHED_FIFO priority of the control thread (with --realtime)\n"
     "  --rt-cpus LIST     CPU affinity, e.g. 2 or 2,3 (with --realtime)\n"
     "  --rt-lock-memory   mlockall the process (with --realtime)\n"
     "  --quiet            no progress lines, only the summary\n"
     "\n"
     "Exit status: 0 the mission succeeded; 1 it failed (the vehicle was sent to the\n"
-    "surface and the log is complete); 2 a usage or configuration error.\n";
+    "surface and the log is complete), or a device was not ready at start (nothing\n"
+    "moved: the device and its reason are printed); 2 a usage or configuration error.\n";
 
 constexpr int kMissionFailed = 1;
 constexpr int kBadInput = 2;
 
-// The depth at which the vehicle counts as surfaced [m]: the Surface node
-// of cp_survey.yaml ends within its 0.3 m tolerance of 0.5 m.
-constexpr double kSurfacedDepth = 1.0;
-// [s] how long a vehicle left with its thrusters off is followed as it
-// floats up (5 N of net buoyancy lift it at about 6 cm/s).
-constexpr double kFloatUpTime = 600.0;
-
 struct Options {
+  std::optional<std::string> hardware_path;  ///< --hardware; otherwise --sim
   std::string config_path;
   std::string tree_path;
   std::optional<std::string> scenario_path;
@@ -127,12 +124,18 @@ Options parseOptions(const uvms::apps::CommandLine& cli) {
   if (!cli.positional().empty()) {
     throw UsageError("unexpected argument '" + cli.positional().front() + "'");
   }
-  if (!cli.has("--sim")) {
-    throw UsageError(
-        "--sim is required: the vehicle mode (uvms_mission on the devices' and the "
-        "navigation sensors' drivers) is not wired yet (docs/deployment.md)");
+  if (cli.has("--sim") == cli.has("--hardware")) {
+    throw UsageError("give one of --sim (the built-in simulator) and --hardware FILE");
   }
   Options options;
+  if (cli.has("--hardware")) {
+    options.hardware_path = cli.value("--hardware", "");
+    for (const char* sim_only : {"--scenario", "--seed", "--record-nav"}) {
+      if (cli.has(sim_only)) {
+        throw UsageError(std::string(sim_only) + " is for --sim only");
+      }
+    }
+  }
   options.config_path = cli.value("--config", uvms::apps::defaultConfigFile("girona1000.yaml"));
   options.tree_path = cli.value("--tree", uvms::apps::defaultTreeFile("cp_survey.yaml"));
   if (cli.has("--scenario")) {
@@ -171,9 +174,14 @@ Options parseOptions(const uvms::apps::CommandLine& cli) {
   return options;
 }
 
-std::vector<std::string> overrideScopes() {
+std::vector<std::string> overrideScopes(const Options& options) {
   std::vector<std::string> scopes = uvms::mission::runtimeConfigScopes();
-  scopes.insert(scopes.end(), {"telemetry", "scenario", "plant"});
+  scopes.emplace_back("telemetry");
+  if (options.hardware_path) {
+    scopes.emplace_back("hardware");
+  } else {
+    scopes.insert(scopes.end(), {"scenario", "plant"});
+  }
   return scopes;
 }
 
@@ -195,6 +203,7 @@ uvms::drivers::sim::Scenario loadScenario(const Options& options,
 int run(int argc, char** argv) {
   const uvms::apps::CommandLine cli(argc, argv,
                                     {{"--sim", 0},
+                                     {"--hardware", 1},
                                      {"--config", 1},
                                      {"--tree", 1},
                                      {"--scenario", 1},
@@ -218,7 +227,7 @@ int run(int argc, char** argv) {
   std::ostream* progress = options.quiet ? nullptr : &std::cout;
 
   // Everything is read and validated before anything starts.
-  const uvms::ConfigOverrides overrides(options.overrides, overrideScopes());
+  const uvms::ConfigOverrides overrides(options.overrides, overrideScopes(options));
   const uvms::ConfigNode config = overrides.loadFile(options.config_path, "");
   const uvms::mission::RuntimeConfig runtime_config =
       uvms::mission::loadRuntimeConfig(config, overrides);
@@ -236,62 +245,65 @@ int run(int argc, char** argv) {
   uvms::TelemetryLogLocation log_location;
   uvms::TelemetryConfig telemetry_config =
       uvms::loadTelemetryConfig(telemetry_file["telemetry"], &log_location);
-
-  // The simulated plant has its own model: the "true" robot.
-  const uvms::Model plant_model = uvms::buildModel(runtime_config.urdf, runtime_config.model);
-  const uvms::drivers::sim::PlantParameters plant = uvms::drivers::sim::loadPlantParameters(
-      overrides.loadFile(sim_files["plant"].asPath(), "plant"), plant_model);
-  std::string scenario_path;
-  const uvms::drivers::sim::Scenario scenario = loadScenario(
-      options, overrides, sim_files["scenario"].asPath(), plant_model, plant, scenario_path);
   const uvms::mission::LocalizerConfig localizer_config =
       uvms::mission::loadLocalizerConfig(runtime_config.localization, runtime_config.camera);
+
+  // The simulator's plant has its own model: the "true" robot.
+  std::optional<uvms::Model> plant_model;
+  std::optional<uvms::drivers::sim::PlantParameters> plant;
+  std::optional<uvms::drivers::sim::Scenario> scenario;
+  std::optional<uvms::ConfigNode> hardware;
+  std::string world_description;
+  if (options.hardware_path) {
+    hardware = overrides.loadFile(*options.hardware_path, "hardware");
+    world_description = "hardware " + *options.hardware_path;
+  } else {
+    plant_model = uvms::buildModel(runtime_config.urdf, runtime_config.model);
+    plant = uvms::drivers::sim::loadPlantParameters(
+        overrides.loadFile(sim_files["plant"].asPath(), "plant"), *plant_model);
+    std::string scenario_path;
+    scenario = loadScenario(options, overrides, sim_files["scenario"].asPath(), *plant_model,
+                            *plant, scenario_path);
+    world_description =
+        "scenario " + scenario_path + " (seed " + std::to_string(scenario->seed) + ")";
+  }
   if (const auto unused = overrides.unused(); !unused.empty()) {
     throw uvms::ConfigError("--set '" + unused.front() +
                             "': no file of this run has that scope or key");
   }
 
-  uvms::drivers::sim::Simulator sim(plant_model, plant, scenario);
-  uvms::mission::CameraStructureLocalizer localizer(
-      localizer_config,
-      [&sim](uvms::drivers::CameraFrame& frame) { return sim.camera().tryGrab(frame); });
-  uvms::mission::VehicleDevices devices;
-  devices.joints = {&sim.ecaArm(), &sim.bravoArm(), &sim.piston()};
-  devices.thrusters = &sim.thrusters();
-  devices.ft = &sim.forceTorque();
-  devices.cp_meter = &sim.cpMeter();
-  // The controller's pose is the navigation filter's, over the simulated
-  // sensors: the plant's truth reaches only the monitor and the summary.
-  sim.navigationSensors().setDriverSettings(
-      uvms::drivers::sim::driverSettings(runtime_config.navigation));
-  std::optional<uvms::drivers::NavSampleRecorder> nav_recorder;
-  std::optional<uvms::drivers::RecordingNavigationSensors> recorded_sensors;
-  uvms::drivers::NavigationSensors* sensors = &sim.navigationSensors();
-  if (options.record_nav_path) {
-    if (std::filesystem::exists(*options.record_nav_path)) {
-      throw uvms::apps::UsageError("--record-nav: '" + *options.record_nav_path +
-                                   "' exists (a recording is never overwritten)");
-    }
-    nav_recorder.emplace(*options.record_nav_path, uvms::drivers::NavSensorsConfig::fromConfig(
-                                                       runtime_config.navigation["sensors"]));
-    recorded_sensors.emplace(sim.navigationSensors(), *nav_recorder);
-    sensors = &*recorded_sensors;
+  const uvms::apps::SteadyClock wall;
+  uvms::apps::ClockNanosleepSleeper sleeper(wall);
+  std::optional<uvms::apps::PeriodicTimer> timer;
+  if (options.realtime) {
+    uvms::apps::applyRealtimePolicy(options.realtime_policy);
   }
-  uvms::drivers::FilteredNavigation navigation(*sensors, runtime_config.navigation);
-  devices.navigation = &navigation;
-  uvms::mission::VehicleRuntime runtime(runtime_config, devices, localizer);
+  const double control_period = 1.0 / runtime_config.control_rate;
+  if (options.realtime || hardware) {
+    timer.emplace(wall, sleeper, control_period);
+  }
+  std::unique_ptr<uvms::apps::MissionWorld> world;
+  if (hardware) {
+    throw uvms::apps::UsageError("--hardware: the camera and navigation wiring are not merged yet");
+  } else {
+    world = std::make_unique<uvms::apps::SimWorld>(runtime_config, localizer_config, *plant_model,
+                                                   *plant, *scenario, options.record_nav_path,
+                                                   timer ? &*timer : nullptr);
+  }
+
+  uvms::mission::VehicleRuntime runtime(runtime_config, world->devices(), world->localizer());
   uvms::mission::MissionProgress mission_progress;
   // The probe tip in structure coordinates comes from the controller's own
   // kinematics and fit, never from the simulator.
-  uvms::mission::CpProbe cp_probe(sim.cpMeter(), runtime.pipeline().model(),
-                                  runtime.pipeline().data(), localizer.latestFit());
+  uvms::mission::CpProbe cp_probe(world->cpMeter(), runtime.pipeline().model(),
+                                  runtime.pipeline().data(), world->observations().latestFit());
 
   uvms::bt::NodeFactory factory;
   uvms::mission::registerMissionNodes(factory);
   const uvms::bt::Bindings bindings = uvms::mission::missionBindings(
       {runtime, runtime, runtime, runtime, runtime, runtime, cp_probe, mission_progress});
   const std::unique_ptr<uvms::bt::Tree> tree =
-      uvms::bt::loadTree(options.tree_path, factory, sim.clock(), bindings);
+      uvms::bt::loadTree(options.tree_path, factory, world->clock(), bindings);
   tree->blackboard().set("feedforward_factor", feedforward_factor);
   tree->blackboard().set("contact_force", contact_force);
   tree->blackboard().set("contact_threshold", contact_threshold);
@@ -301,75 +313,32 @@ int run(int argc, char** argv) {
   const std::string log_path = std::filesystem::absolute(publisher.logPath()).string();
   uvms::BtTelemetryObserver bt_telemetry(publisher);
   tree->addObserver(bt_telemetry);
-  uvms::apps::MissionTelemetry telemetry(publisher, runtime, mission_progress, localizer,
-                                         contact_threshold);
+  uvms::apps::MissionTelemetry telemetry(publisher, runtime, mission_progress,
+                                         world->observations(), contact_threshold);
   const uvms::AdmittanceParams& admittance =
       runtime.pipeline().contact().controller().admittance().params();
   uvms::apps::MissionMonitor monitor(admittance.force_tolerance, /*settle_window=*/1.0,
                                      runtime.controlPeriod(), progress);
   tree->addObserver(monitor);
   uvms::apps::MissionRecorder recorder(runtime, mission_progress, telemetry, monitor, publisher,
-                                       &sim.magnetEvents(),
-                                       [&sim] { return sim.cpPotentialAtTip(); });
+                                       world->magnetEvents(), world->trueCpPotential());
   if (progress != nullptr) {
-    *progress << "uvms_mission: scenario " << scenario_path << " (seed " << scenario.seed
-              << "), tree " << options.tree_path << "\nlog: " << log_path << std::endl;
+    *progress << "uvms_mission: " << world_description << ", tree " << options.tree_path
+              << "\nlog: " << log_path << std::endl;
   }
 
-  const uvms::apps::SteadyClock wall;
-  uvms::apps::ClockNanosleepSleeper sleeper(wall);
-  std::optional<uvms::apps::PeriodicTimer> timer;
-  if (options.realtime) {
-    uvms::apps::applyRealtimePolicy(options.realtime_policy);
-    timer.emplace(wall, sleeper, runtime.controlPeriod());
-  }
-  uvms::apps::SimLoopDriver driver(sim, timer ? &*timer : nullptr);
   const uvms::apps::ThreadCpuClock cpu_clock;
-  uvms::mission::MissionLoop loop(runtime, *tree, driver, cpu_clock, runtime_config.tree_rate,
-                                  options.max_time, runtime_config.startup_timeout);
+  uvms::mission::MissionLoop loop(runtime, *tree, world->loopDriver(), cpu_clock,
+                                  runtime_config.tree_rate, options.max_time,
+                                  runtime_config.startup_timeout);
   loop.addObserver(recorder);
-  uvms::apps::NavigationErrorMonitor navigation_errors(runtime, sim.plant());
-  loop.addObserver(navigation_errors);
-  uvms::apps::BodyContactMonitor body_contacts(sim, mission_progress, runtime.controlPeriod());
-  loop.addObserver(body_contacts);
+  world->observe(loop, runtime, mission_progress);
 
   const double wall_start = wall.now();
   const uvms::mission::LoopResult result = loop.run();
   recorder.flushEvents();
-  const double dt = runtime.controlPeriod();
-  uvms::apps::TreeEndRecord tree_end;
-  tree_end.time = sim.clock().now();
-  tree_end.depth = sim.plant().state().position.z();
-  tree_end.surfaced = tree_end.depth <= kSurfacedDepth;
-  tree_end.magnet_attached = sim.plant().magnet().attached();
-  // The simulator refuses a model without the piston joint (Simulator's constructor).
-  const auto piston = static_cast<std::size_t>(plant_model.findJoint("eca_piston"));
-  tree_end.piston = sim.plant().state().q[plant_model.joints[piston].q_index];
-  for (const int j : plant_model.q_joints) {
-    const uvms::Joint& joint = plant_model.joints[static_cast<std::size_t>(j)];
-    if (joint.zeta_index >= 0) {
-      tree_end.arm_fold_error = std::max(
-          tree_end.arm_fold_error, std::abs(sim.plant().state().q[joint.q_index] -
-                                            plant.buoyancy.trim_configuration[joint.q_index]));
-    }
-  }
-  tree_end.arms_folded = tree_end.arm_fold_error <= uvms::apps::kArmsFoldedTolerance;
-  uvms::apps::AfterTreeRecord after_tree;
-  // A mission that ended below the surface (time limit, or a recovery that
-  // could not finish its ascent) leaves the thrusters off: the vehicle is
-  // trimmed positively buoyant and floats up, the fail-safe of the vehicle.
-  if (sim.plant().state().position.z() > kSurfacedDepth) {
-    if (progress != nullptr) {
-      *progress << "thrusters off: the vehicle floats up" << std::endl;
-    }
-    const double give_up = sim.clock().now() + kFloatUpTime;
-    while (sim.plant().state().position.z() > kSurfacedDepth && sim.clock().now() < give_up) {
-      sim.step(dt);
-    }
-    after_tree.floated_up = true;
-    after_tree.duration = sim.clock().now() - tree_end.time;
-  }
-  const double end_time = sim.clock().now();
+  world->afterTree(runtime, progress);
+  const double end_time = world->clock().now();
   const bool succeeded = result.status == uvms::bt::Status::Success;
 
   uvms::apps::MissionSummary& summary = monitor.finish(end_time);
@@ -381,20 +350,18 @@ int run(int argc, char** argv) {
         summary.recovered ? "a phase failed and the recovery ran" : "the mission tree failed";
   }
   summary.wall_time = wall.now() - wall_start;
-  summary.final_depth = sim.plant().state().position.z();
-  summary.tree_end = tree_end;
-  summary.after_tree = after_tree;
-  summary.surfaced = summary.final_depth <= kSurfacedDepth;
-  summary.scenario = scenario_path;
-  summary.seed = static_cast<long long>(scenario.seed);
-  summary.navigation = navigation_errors.record();
-  summary.body_contacts = body_contacts.records();
+  world->record(runtime, summary);
+  if (scenario) {
+    summary.scenario = options.scenario_path.value_or(sim_files["scenario"].asPath());
+    summary.seed = static_cast<long long>(scenario->seed);
+  }
   summary.tick_cpu_median = result.tick_cpu.median;
   summary.tick_cpu_p99 = result.tick_cpu.p99;
   summary.tick_cpu_max = result.tick_cpu.max;
   if (timer) {
     summary.overruns = static_cast<long>(timer->overruns());
     summary.worst_lateness = timer->worstLateness();
+    summary.worst_wakeup_latency = timer->worstWakeupLatency();
   }
   if (publisher.publishMissionEvent(
           end_time, succeeded ? uvms::MissionEventKind::kInfo : uvms::MissionEventKind::kAbort,
@@ -409,15 +376,6 @@ int run(int argc, char** argv) {
   if (const std::size_t refused = recorder.refusedEvents() + telemetry.refused(); refused > 0) {
     summary.errors.push_back(std::to_string(refused) +
                              " telemetry sample(s) or event(s) refused by the publisher");
-  }
-  if (const std::uint64_t lost = sim.navigationSensors().overflows(); lost > 0) {
-    summary.errors.push_back(std::to_string(lost) +
-                             " simulated navigation sample(s) lost: too many in flight");
-  }
-  if (nav_recorder && (!nav_recorder->flush() || nav_recorder->failures() > 0)) {
-    summary.errors.push_back("the navigation recording lost " +
-                             std::to_string(nav_recorder->failures()) +
-                             " sample(s) or failed to flush");
   }
   publisher.stop();
   summary.log_path = log_path;

@@ -111,19 +111,30 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
   json.key("p99").value(s.tick_cpu_p99);
   json.key("max").value(s.tick_cpu_max);
   json.endObject();
-  json.key("tree_end").beginObject();
-  json.key("time").value(s.tree_end.time);
-  json.key("depth").value(s.tree_end.depth);
-  json.key("surfaced").value(s.tree_end.surfaced);
-  json.key("magnet_attached").value(s.tree_end.magnet_attached);
-  json.key("piston").value(s.tree_end.piston);
-  json.key("arm_fold_error").value(s.tree_end.arm_fold_error);
-  json.key("arms_folded").value(s.tree_end.arms_folded);
-  json.endObject();
-  json.key("after_tree").beginObject();
-  json.key("floated_up").value(s.after_tree.floated_up);
-  json.key("duration").value(s.after_tree.duration);
-  json.endObject();
+  json.key("world").value(s.world);
+  json.key("tree_end");
+  if (s.tree_end) {
+    json.beginObject();
+    json.key("time").value(s.tree_end->time);
+    json.key("depth").value(s.tree_end->depth);
+    json.key("surfaced").value(s.tree_end->surfaced);
+    json.key("magnet_attached").value(s.tree_end->magnet_attached);
+    json.key("piston").value(s.tree_end->piston);
+    json.key("arm_fold_error").value(s.tree_end->arm_fold_error);
+    json.key("arms_folded").value(s.tree_end->arms_folded);
+    json.endObject();
+  } else {
+    json.null();
+  }
+  json.key("after_tree");
+  if (s.after_tree) {
+    json.beginObject();
+    json.key("floated_up").value(s.after_tree->floated_up);
+    json.key("duration").value(s.after_tree->duration);
+    json.endObject();
+  } else {
+    json.null();
+  }
   const NavigationErrorRecord& nav = s.navigation;
   json.key("navigation").beginObject();
   json.key("samples").value(static_cast<double>(nav.samples));
@@ -138,6 +149,21 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
   json.endObject();
   json.key("overruns").value(static_cast<double>(s.overruns));
   json.key("worst_lateness").value(s.worst_lateness);
+  json.key("worst_wakeup_latency").value(s.worst_wakeup_latency);
+  json.key("links").beginArray();
+  for (const LinkRecord& link : s.links) {
+    json.beginObject();
+    json.key("name").value(link.name);
+    json.key("wire").value(link.wire);
+    json.key("packets").value(link.packets);
+    json.key("rejected").value(link.rejected);
+    json.key("feedback_updates").value(static_cast<double>(link.feedback_updates));
+    json.key("late").value(static_cast<double>(link.late));
+    json.key("median_gap").value(link.median_gap);
+    json.key("max_gap").value(link.max_gap);
+    json.endObject();
+  }
+  json.endArray();
   json.key("log_path").value(s.log_path);
   json.endObject();
   out << '\n';
@@ -216,14 +242,16 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
   for (const std::string& error : s.errors) {
     out << "error: " << error << '\n';
   }
-  out << "tree ended at " << s.tree_end.time << " s: depth " << std::setprecision(2)
-      << s.tree_end.depth << " m" << (s.tree_end.surfaced ? " (surfaced)" : " (below the surface)")
-      << ", magnet " << (s.tree_end.magnet_attached ? "ATTACHED" : "free") << ", piston "
-      << s.tree_end.piston << " m, arms " << (s.tree_end.arms_folded ? "folded" : "NOT FOLDED")
-      << "\n"
-      << std::setprecision(1);
-  if (s.after_tree.floated_up) {
-    out << "after the tree: thrusters off, floated up for " << s.after_tree.duration << " s\n";
+  if (s.tree_end) {
+    const TreeEndRecord& end = *s.tree_end;
+    out << "tree ended at " << end.time << " s: depth " << std::setprecision(2) << end.depth << " m"
+        << (end.surfaced ? " (surfaced)" : " (below the surface)") << ", magnet "
+        << (end.magnet_attached ? "ATTACHED" : "free") << ", piston " << end.piston << " m, arms "
+        << (end.arms_folded ? "folded" : "NOT FOLDED") << "\n"
+        << std::setprecision(1);
+  }
+  if (s.after_tree && s.after_tree->floated_up) {
+    out << "after the tree: thrusters off, floated up for " << s.after_tree->duration << " s\n";
   }
   out << "mission time " << s.mission_time << " s (" << s.wall_time << " s real), final depth "
       << std::setprecision(2) << s.final_depth << " m" << (s.surfaced ? " (surfaced)" : "") << '\n';
@@ -240,6 +268,12 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
       << " us, p99 " << s.tick_cpu_p99 * 1e6 << " us, max " << s.tick_cpu_max * 1e6 << " us\n";
   if (s.overruns > 0 || s.worst_lateness > 0.0) {
     out << "overruns: " << s.overruns << ", worst lateness " << s.worst_lateness * 1e3 << " ms\n";
+  }
+  for (const LinkRecord& link : s.links) {
+    out << "link " << link.name << " (" << link.wire << "): " << link.packets << " packets, "
+        << link.rejected << " rejected, " << link.feedback_updates << " feedback updates, "
+        << link.late << " late, gap median " << std::setprecision(1) << link.median_gap * 1e3
+        << " ms, max " << link.max_gap * 1e3 << " ms\n";
   }
   out << "outcome: " << s.outcome;
   if (!s.reason.empty()) {

@@ -6,6 +6,7 @@
 // figure in it is computed by MissionMonitor from the run itself.
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -118,12 +119,33 @@ struct TreeEndRecord {
 /// Bravo's ~0.1 m links beyond the frame's clearance.
 inline constexpr double kArmsFoldedTolerance = 0.05;
 
+/// [m] The depth at which the vehicle counts as surfaced: the Surface node
+/// of cp_survey.yaml ends within its 0.3 m tolerance of 0.5 m.
+inline constexpr double kSurfacedDepth = 1.0;
+
 /// What happened after the tree ended: a vehicle left below the surface
 /// with its thrusters off floats up (positively buoyant), followed for a
 /// bounded time.
 struct AfterTreeRecord {
   bool floated_up = false;  ///< the vehicle was followed floating up
   double duration = 0.0;    ///< [s] of floating
+};
+
+/// One device's link over the run (the vehicle mode): what its driver
+/// counted on the wire, and how regularly its feedback arrived as the
+/// control tick saw it. A feedback update is a tick at which the device's
+/// last-feedback time had moved; its gap is the time since the previous
+/// one. Late: gaps longer than twice the median gap, i.e. at least one
+/// expected sample missing or delayed.
+struct LinkRecord {
+  std::string name;     ///< the device's name (Device::name)
+  std::string wire;     ///< its transport, e.g. "udp 127.0.0.1:6789", "slcan arm"
+  double packets = 0;   ///< packets, frames or lines received and accepted
+  double rejected = 0;  ///< received and refused (checksum, format, foreign)
+  long feedback_updates = 0;
+  long late = 0;
+  double median_gap = 0.0;  ///< [s]
+  double max_gap = 0.0;     ///< [s] (includes the start-up wait's first gap)
 };
 
 /// Everything the summary reports.
@@ -137,9 +159,14 @@ struct MissionSummary {
   /// At the end of the run, after the float-up (see tree_end for the state
   /// the tree itself left).
   bool surfaced = false;
-  double final_depth = 0.0;  ///< [m]
-  TreeEndRecord tree_end;
-  AfterTreeRecord after_tree;
+  double final_depth = 0.0;  ///< [m]: on the vehicle, the navigation's estimate
+  /// "simulator" (lock-step, the monitor reads the plant's truth) or
+  /// "hardware" (the devices' drivers; no truth in this process).
+  std::string world = "simulator";
+  /// The simulator's truth at the tree's end and after it (absent on the
+  /// vehicle: the emulator, which is the world there, reports its own).
+  std::optional<TreeEndRecord> tree_end;
+  std::optional<AfterTreeRecord> after_tree;
   std::vector<PhaseRecord> phases;
   std::vector<ProbePointRecord> probe_points;
   int probe_points_planned = 0;
@@ -159,6 +186,9 @@ struct MissionSummary {
   NavigationErrorRecord navigation;
   long overruns = 0;            ///< control-period overruns (vehicle clock)
   double worst_lateness = 0.0;  ///< [s]
+  /// [s] largest delay from a release to the control thread's wake-up
+  double worst_wakeup_latency = 0.0;
+  std::vector<LinkRecord> links;  ///< the vehicle mode's devices (empty on the simulator)
   std::string scenario;
   long long seed = 0;
 };

@@ -16,7 +16,7 @@ TelemetryVec3 positionOf(const Eigen::Isometry3d& pose) noexcept {
 MissionTelemetry::MissionTelemetry(TelemetryPublisher& publisher,
                                    const mission::VehicleRuntime& runtime,
                                    const mission::MissionProgress& progress,
-                                   const mission::CameraStructureLocalizer& localizer,
+                                   const mission::LocalizerObservations& localizer,
                                    double contact_threshold)
     : publisher_(publisher),
       runtime_(runtime),

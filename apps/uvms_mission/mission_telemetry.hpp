@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "apps/telemetry/telemetry_publisher.hpp"
-#include "mission/runtime/camera_structure_localizer.hpp"
+#include "mission/runtime/localizer_observations.hpp"
 #include "mission/runtime/mission_progress.hpp"
 #include "mission/runtime/vehicle_runtime.hpp"
 
@@ -22,7 +22,7 @@ class MissionTelemetry {
   /// beside its signal (the Docking tree's contact_threshold).
   MissionTelemetry(TelemetryPublisher& publisher, const mission::VehicleRuntime& runtime,
                    const mission::MissionProgress& progress,
-                   const mission::CameraStructureLocalizer& localizer, double contact_threshold);
+                   const mission::LocalizerObservations& localizer, double contact_threshold);
 
   /// After each control tick at `now` [s]. Allocation-free.
   void publishTick(double now) noexcept;
@@ -39,7 +39,7 @@ class MissionTelemetry {
   TelemetryPublisher& publisher_;
   const mission::VehicleRuntime& runtime_;
   const mission::MissionProgress& progress_;
-  const mission::CameraStructureLocalizer& localizer_;
+  const mission::LocalizerObservations& localizer_;
   double contact_threshold_;
   int magnet_frame_;
   int probe_frame_;

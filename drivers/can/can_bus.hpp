@@ -31,6 +31,8 @@ class CanBus {
   void poll(double now) noexcept;
   bool send(const CanFrame& frame) noexcept { return transport_->send(frame); }
   const CanBusStats& stats() const noexcept { return transport_->stats(); }
+  /// The transport, e.g. "slcan /dev/ttyACM0" (for reports).
+  const char* describe() const noexcept { return transport_->describe(); }
   CanTransport& transport() noexcept { return *transport_; }
 
  private:

@@ -1,6 +1,7 @@
 #include "drivers/sim/plant.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -309,6 +310,18 @@ bool Plant::step(double h, double time_after, MagnetEvent& event) noexcept {
     refresh();
   }
   return changed;
+}
+
+double Plant::armFoldError() const noexcept {
+  double error = 0.0;
+  for (const int j : model_.q_joints) {
+    const Joint& joint = model_.joints[static_cast<std::size_t>(j)];
+    if (joint.zeta_index >= 0) {
+      error = std::max(error, std::abs(state_.q[joint.q_index] -
+                                       parameters_.buoyancy.trim_configuration[joint.q_index]));
+    }
+  }
+  return error;
 }
 
 double Plant::mechanicalEnergy() const noexcept {

@@ -109,6 +109,12 @@ class Plant {
   Magnet& magnet() noexcept { return magnet_; }
   const Magnet& magnet() const noexcept { return magnet_; }
 
+  /// [rad] The largest distance of an arm joint from its folded pose (the
+  /// buoyancy's trim configuration, which is the trajectories' folded pose).
+  double armFoldError() const noexcept;
+  /// [m] The piston's extension (0: retracted).
+  double pistonExtension() const noexcept { return state_.q[piston_q_]; }
+
   /// Kinetic (still water) plus potential energy of the vehicle [J].
   double mechanicalEnergy() const noexcept;
 

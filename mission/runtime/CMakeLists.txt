@@ -1,5 +1,6 @@
 target_sources(uvms_mission PRIVATE
   camera_structure_localizer.cpp
+  threaded_structure_localizer.cpp
   contact_stage.cpp
   cp_probe.cpp
   control_pipeline.cpp

@@ -6,8 +6,8 @@
 // markers are trusted the cylinder is fitted (Ceres) and the attach and
 // probe setpoints generated. Everything runs in poll(), on the caller's
 // thread, one frame per call: the simulator's lock-step keeps runs
-// reproducible that way, and a vehicle frame source may do its grabbing on
-// a worker thread and hand over finished frames.
+// reproducible that way. On the vehicle, ThreadedStructureLocalizer runs it
+// on the vision worker thread.
 
 #include <cstdint>
 #include <functional>
@@ -17,22 +17,18 @@
 #include "libuvms/localization/cylinder_fit.hpp"
 #include "libuvms/localization/pose_history.hpp"
 #include "mission/runtime/localizer_config.hpp"
+#include "mission/runtime/localizer_observations.hpp"
 #include "mission/runtime/marker_collector.hpp"
 #include "mission/runtime/structure_localizer.hpp"
 
 namespace uvms::mission {
 
-/// A marker of the latest processed frame, in NED.
-struct DetectedMarker {
-  int id = -1;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< [m] tag centre
-};
-
 /// Camera-based localization of the structure (LocalizeStructure's robot side).
-class CameraStructureLocalizer final : public StructureLocalizer {
+class CameraStructureLocalizer final : public StructureLocalizer, public LocalizerObservations {
  public:
-  /// Returns the newest frame not handed out yet, without waiting; false
-  /// when there is none.
+  /// Returns the newest frame not handed out yet; false when there is none.
+  /// Lock-step users return at once; on the vision worker
+  /// (ThreadedStructureLocalizer) it may wait up to a frame period.
   using FrameSource = std::function<bool(drivers::CameraFrame&)>;
 
   /// Throws std::invalid_argument on a bad camera or detector configuration.
@@ -43,15 +39,15 @@ class CameraStructureLocalizer final : public StructureLocalizer {
   void start(double now) override;
   Progress poll(double now, StructureFix& fix) override;
 
-  /// Frames processed since start() and the markers of the latest one
-  /// (for telemetry: a change of the count is a new frame).
-  std::uint64_t framesProcessed() const noexcept {
+  // LocalizerObservations
+  std::uint64_t framesProcessed() const noexcept override {
     return static_cast<std::uint64_t>(collector_.images());
   }
-  const std::vector<DetectedMarker>& latestMarkers() const noexcept { return latest_markers_; }
-  /// Fits attempted since start() and the latest one.
-  std::uint64_t fitsAttempted() const noexcept { return fits_attempted_; }
-  const CylinderFit& latestFit() const noexcept { return fit_; }
+  const std::vector<DetectedMarker>& latestMarkers() const noexcept override {
+    return latest_markers_;
+  }
+  std::uint64_t fitsAttempted() const noexcept override { return fits_attempted_; }
+  const CylinderFit& latestFit() const noexcept override { return fit_; }
 
  private:
   void processFrame(const drivers::CameraFrame& frame);

@@ -490,10 +490,17 @@ def test_bad_input_is_named_and_nothing_runs(tmp_path, args, expected):
     assert not (tmp_path / "x.lcmlog").exists()  # rejected before anything started
 
 
-def test_without_sim_the_vehicle_mode_is_refused_with_the_reason(tmp_path):
-    result = subprocess.run([MISSION], cwd=tmp_path, capture_output=True, text=True, timeout=60)
-    assert result.returncode == 2
-    assert "vehicle mode" in result.stderr
+@pytest.mark.parametrize("args, expected", [
+    ([], "give one of --sim (the built-in simulator) and --hardware FILE"),
+    (["--sim", "--hardware", "hw.yaml"], "give one of --sim"),
+    (["--hardware", "hw.yaml", "--seed", "3"], "--seed is for --sim only"),
+    (["--hardware", "hw.yaml", "--record-nav", "n.rec"], "--record-nav is for --sim only"),
+])
+def test_the_world_is_chosen_explicitly(tmp_path, args, expected):
+    result = subprocess.run([MISSION, *args], cwd=tmp_path, capture_output=True, text=True,
+                            timeout=60)
+    assert result.returncode == 2, result.stdout + result.stderr
+    assert expected in result.stderr, result.stderr
 
 
 def test_a_lost_arm_holds_the_vehicle_names_the_device_and_floats_it_up(tmp_path):

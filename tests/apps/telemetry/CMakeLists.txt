@@ -1,4 +1,3 @@
-uvms_gtest(bounded_queue_test SOURCES bounded_queue_test.cpp DEPS uvms::telemetry)
 uvms_gtest(telemetry_config_test SOURCES telemetry_config_test.cpp DEPS uvms::telemetry)
 uvms_gtest(telemetry_publisher_test SOURCES telemetry_publisher_test.cpp
   DEPS uvms::telemetry uvms_lcmtypes PkgConfig::LCM)

@@ -5,3 +5,4 @@ uvms_gtest(tick_time_statistics_test SOURCES tick_time_statistics_test.cpp DEPS 
 uvms_gtest(vehicle_runtime_test SOURCES vehicle_runtime_test.cpp DEPS uvms::mission)
 uvms_gtest(mission_loop_test SOURCES mission_loop_test.cpp DEPS uvms::mission)
 uvms_gtest(cp_probe_test SOURCES cp_probe_test.cpp DEPS uvms::mission)
+uvms_gtest(threaded_structure_localizer_test SOURCES threaded_structure_localizer_test.cpp DEPS uvms::mission uvms::sim)

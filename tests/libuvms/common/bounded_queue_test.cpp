@@ -1,4 +1,4 @@
-#include "apps/telemetry/bounded_queue.hpp"
+#include "libuvms/common/bounded_queue.hpp"
 
 #include <cstdint>
 #include <stdexcept>

@@ -1,11 +1,11 @@
 #pragma once
 
 // A bounded multi-producer queue that never blocks and never allocates after
-// construction: producers (the control tick, the BT, the localization worker)
+// construction: producers (the control tick, the BT, a worker thread)
 // either claim a slot with one compare-and-swap or are told the queue is full.
 // This is D. Vyukov's bounded MPMC queue (each cell carries a sequence number
 // that says whether it is free for the producer or full for the consumer of a
-// given lap), used here with one consumer: the telemetry worker.
+// given lap), used with one consumer (the telemetry worker; the vision worker).
 
 #include <atomic>
 #include <cstddef>

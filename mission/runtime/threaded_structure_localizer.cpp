@@ -1,0 +1,206 @@
+#include "mission/runtime/threaded_structure_localizer.hpp"
+
+#include <chrono>
+#include <exception>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace uvms::mission {
+namespace {
+
+std::chrono::duration<double> seconds(double s) {
+  return std::chrono::duration<double>(s);
+}
+
+}  // namespace
+
+ThreadedStructureLocalizer::ThreadedStructureLocalizer(const LocalizerConfig& config,
+                                                       drivers::CameraDevice& camera,
+                                                       const Clock& clock,
+                                                       const VisionWorkerLimits& limits)
+    : camera_(camera),
+      clock_(clock),
+      limits_(limits),
+      poses_(limits.pose_queue),
+      localizer_(config, [this](drivers::CameraFrame& frame) { return handOver(frame); }) {
+  if (!(limits.pose_wait >= 0.0) || !(limits.idle_period > 0.0)) {
+    throw std::invalid_argument(
+        "ThreadedStructureLocalizer: pose_wait must be >= 0 and idle_period > 0");
+  }
+  worker_ = std::thread([this] { run(); });
+}
+
+ThreadedStructureLocalizer::~ThreadedStructureLocalizer() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+bool ThreadedStructureLocalizer::recordPose(double stamp,
+                                            const Eigen::Isometry3d& world_T_body) noexcept {
+  StampedPose pose;
+  pose.stamp = stamp;
+  Eigen::Map<Eigen::Matrix<double, 3, 4>>(pose.rotation_translation.data()) =
+      world_T_body.matrix().topRows<3>();
+  if (poses_.tryPush(pose)) {
+    return true;
+  }
+  dropped_poses_.fetch_add(1, std::memory_order_relaxed);
+  return false;
+}
+
+void ThreadedStructureLocalizer::start(double now) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    start_at_ = now;
+    requested_ = ++started_;
+    mailbox_.reset();
+  }
+  wake_.notify_all();
+  progress_ = Progress::kRunning;
+  fix_ = StructureFix{};
+  frames_processed_ = 0;
+  markers_.clear();
+  fits_attempted_ = 0;
+  fit_ = CylinderFit{};
+}
+
+Progress ThreadedStructureLocalizer::poll(double /*now*/, StructureFix& fix) {
+  if (requested_ == 0) {
+    fix = StructureFix{};
+    fix.failure = "localization was not started";
+    return Progress::kFailed;
+  }
+  std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+  if (lock.owns_lock() && !worker_failure_.empty()) {
+    progress_ = Progress::kFailed;
+    fix_ = StructureFix{};
+    fix_.failure = worker_failure_;
+  } else if (lock.owns_lock() && mailbox_ && mailbox_->generation == requested_) {
+    Result result = std::move(*mailbox_);
+    mailbox_.reset();
+    lock.unlock();
+    progress_ = result.progress;
+    fix_ = std::move(result.fix);
+    frames_processed_ = result.frames_processed;
+    markers_ = std::move(result.markers);
+    fits_attempted_ = result.fits_attempted;
+    fit_ = std::move(result.fit);
+  }
+  if (progress_ != Progress::kRunning) {
+    fix = fix_;
+  }
+  return progress_;
+}
+
+void ThreadedStructureLocalizer::run() noexcept {
+  try {
+    work();
+  } catch (const std::exception& e) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    worker_failure_ = std::string("the vision worker stopped: ") + e.what();
+  }
+}
+
+void ThreadedStructureLocalizer::work() {
+  std::uint64_t generation = 0;
+  bool running = false;
+  for (;;) {
+    std::optional<double> start_at;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (!running) {
+        wake_.wait_for(lock, seconds(limits_.idle_period),
+                       [this] { return stop_ || start_at_.has_value(); });
+      }
+      if (stop_) {
+        return;
+      }
+      if (start_at_) {
+        start_at = start_at_;
+        start_at_.reset();
+        generation = started_;
+      }
+    }
+    drainPoses();
+    if (start_at) {
+      localizer_.start(*start_at);
+      running = true;
+    }
+    if (!running) {
+      continue;
+    }
+    // The frame is grabbed first, so that the localizer's time (its
+    // collection windows) is the time the frame was ready, not the time
+    // the worker began to wait for it.
+    has_frame_ = grabFrame(frame_);
+    StructureFix fix;
+    const Progress progress = localizer_.poll(clock_.now(), fix);
+    publish(generation, progress, fix);
+    running = progress == Progress::kRunning;
+  }
+}
+
+bool ThreadedStructureLocalizer::handOver(drivers::CameraFrame& frame) {
+  if (!has_frame_) {
+    return false;
+  }
+  std::swap(frame, frame_);
+  has_frame_ = false;
+  return true;
+}
+
+bool ThreadedStructureLocalizer::grabFrame(drivers::CameraFrame& frame) {
+  if (!camera_.grab(frame)) {
+    failed_grabs_.fetch_add(1, std::memory_order_relaxed);
+    // A camera that has ended answers at once: do not spin on it.
+    std::this_thread::sleep_for(seconds(limits_.idle_period));
+    return false;
+  }
+  const double give_up = clock_.now() + limits_.pose_wait;
+  drainPoses();
+  while (newest_pose_ < frame.stamp && clock_.now() < give_up) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    drainPoses();
+  }
+  if (newest_pose_ < frame.stamp) {
+    frames_without_pose_.fetch_add(1, std::memory_order_relaxed);
+  }
+  return true;
+}
+
+void ThreadedStructureLocalizer::drainPoses() noexcept {
+  StampedPose pose;
+  while (poses_.tryPop(pose)) {
+    Eigen::Isometry3d world_T_body = Eigen::Isometry3d::Identity();
+    world_T_body.matrix().topRows<3>() =
+        Eigen::Map<const Eigen::Matrix<double, 3, 4>>(pose.rotation_translation.data());
+    if (localizer_.recordPose(pose.stamp, world_T_body)) {
+      newest_pose_ = pose.stamp;
+    } else {
+      refused_poses_.fetch_add(1, std::memory_order_relaxed);
+    }
+  }
+}
+
+void ThreadedStructureLocalizer::publish(std::uint64_t generation, Progress progress,
+                                         StructureFix& fix) {
+  Result result{generation,
+                progress,
+                std::move(fix),
+                localizer_.framesProcessed(),
+                localizer_.latestMarkers(),
+                localizer_.fitsAttempted(),
+                localizer_.latestFit()};
+  const std::lock_guard<std::mutex> lock(mutex_);
+  // A newer start() than this result's: the result is stale, drop it.
+  if (generation == started_) {
+    mailbox_ = std::move(result);
+  }
+}
+
+}  // namespace uvms::mission
