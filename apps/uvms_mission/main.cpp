@@ -335,7 +335,17 @@ int run(int argc, char** argv) {
   world->observe(loop, runtime, mission_progress);
 
   const double wall_start = wall.now();
-  const uvms::mission::LoopResult result = loop.run();
+  uvms::mission::LoopResult result;
+  // A device not ready within the start-up timeout stops everything before
+  // anything moved (MissionLoop's pre-start gate): the mission fails, with
+  // the device and its reason, and still gets its summary and log.
+  std::string not_started;
+  try {
+    result = loop.run();
+  } catch (const std::runtime_error& e) {
+    not_started = e.what();
+    std::cerr << "uvms_mission: " << not_started << std::endl;
+  }
   recorder.flushEvents();
   world->afterTree(runtime, progress);
   const double end_time = world->clock().now();
@@ -343,7 +353,9 @@ int run(int argc, char** argv) {
 
   uvms::apps::MissionSummary& summary = monitor.finish(end_time);
   summary.outcome = succeeded ? "succeeded" : "failed";
-  if (result.timed_out) {
+  if (!not_started.empty()) {
+    summary.reason = not_started;
+  } else if (result.timed_out) {
     summary.reason = "mission time limit of " + std::to_string(options.max_time) + " s reached";
   } else if (!succeeded) {
     summary.reason =

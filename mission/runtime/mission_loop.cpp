@@ -68,7 +68,12 @@ void MissionLoop::addObserver(LoopObserver& observer) {
 LoopResult MissionLoop::run() {
   LoopResult result;
   awaitDevices();
-  runtime_.start(driver_.now());
+  try {
+    runtime_.start(driver_.now());
+  } catch (...) {
+    runtime_.stop();  // nothing moved yet: leave every device stopped
+    throw;
+  }
   const double period = runtime_.controlPeriod();
   bt::Status status = bt::Status::Running;
   for (long tick = 0; status == bt::Status::Running; ++tick) {
