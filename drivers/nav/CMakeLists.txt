@@ -20,5 +20,6 @@ uvms_library(uvms_nav ALIAS nav
     nav_stream.cpp
     nav_sensor_suite.cpp
     nav_recording.cpp
+    nav_sample_encoder.cpp
     nav_sample_recorder.cpp
   DEPS uvms::core uvms::transports)

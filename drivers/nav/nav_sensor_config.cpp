@@ -1,5 +1,6 @@
 #include "drivers/nav/nav_sensor_config.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace uvms::drivers {
@@ -45,6 +46,28 @@ void parseOrigin(const ConfigNode& origin, NmeaDriverConfig& c) {
 }
 
 }  // namespace
+
+const NavSensorConfig* NavSensorsConfig::link(NavStream stream) const noexcept {
+  switch (stream) {
+    case NavStream::kImu:
+      return imu ? &imu->link : nullptr;
+    case NavStream::kDvl:
+      return dvl ? &dvl->link : nullptr;
+    case NavStream::kAhrs:
+      return ahrs ? &ahrs->link : nullptr;
+    case NavStream::kGps:
+      return gps ? &gps->link : nullptr;
+    case NavStream::kDepth:
+      return depth ? &depth->link : nullptr;
+    case NavStream::kCount:
+      break;
+  }
+  return nullptr;
+}
+
+NavSensorConfig* NavSensorsConfig::link(NavStream stream) noexcept {
+  return const_cast<NavSensorConfig*>(std::as_const(*this).link(stream));
+}
 
 NavSensorsConfig NavSensorsConfig::fromConfig(const ConfigNode& node) {
   node.expectOnly({"imu", "dvl", "ahrs", "gps", "depth", "ins"});

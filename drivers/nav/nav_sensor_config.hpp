@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "drivers/nav/nav_stream.hpp"
 #include "drivers/serial/transport_config.hpp"
 #include "libuvms/config/config_node.hpp"
 
@@ -71,6 +72,11 @@ struct NavSensorsConfig {
   std::optional<NmeaDriverConfig> depth;
   /// INS mode: an external INS's solution replaces the filter.
   std::optional<NmeaDriverConfig> ins;
+
+  /// The link of `stream`'s sensor (imu, dvl, ahrs, gps, depth), null when
+  /// it is not configured.
+  const NavSensorConfig* link(NavStream stream) const noexcept;
+  NavSensorConfig* link(NavStream stream) noexcept;
 
   /// Reads the `sensors:` map; unknown, missing or out-of-range keys are
   /// ConfigErrors naming file, line and key.

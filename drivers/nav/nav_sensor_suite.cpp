@@ -10,25 +10,6 @@ constexpr std::array<const char*, kPd0RejectCount> kPd0Rejects{
     "bad_length", "bad_checksum", "bad_offsets", "truncated_type", "garbage_bytes"};
 constexpr std::array<const char*, kPd6RejectCount> kPd6Rejects{"malformed", "too_long", "garbage"};
 
-// The link settings of the stream's sensor, or nullptr when it has none.
-const NavSensorConfig* linkOf(const NavSensorsConfig& c, NavStream stream) noexcept {
-  switch (stream) {
-    case NavStream::kImu:
-      return c.imu ? &c.imu->link : nullptr;
-    case NavStream::kDvl:
-      return c.dvl ? &c.dvl->link : nullptr;
-    case NavStream::kAhrs:
-      return c.ahrs ? &c.ahrs->link : nullptr;
-    case NavStream::kGps:
-      return c.gps ? &c.gps->link : nullptr;
-    case NavStream::kDepth:
-      return c.depth ? &c.depth->link : nullptr;
-    case NavStream::kCount:
-      break;
-  }
-  return nullptr;
-}
-
 void addFramer(const NmeaFramer& framer, NavCounters& out) noexcept {
   out.add("sentences", framer.sentences());
   for (int i = 0; i < kNmeaRejectCount; ++i)
@@ -65,7 +46,7 @@ NavSensorSuite::NavSensorSuite(const NavSensorsConfig& config, const Clock& cloc
 void NavSensorSuite::start(double) {
   try {
     for (int i = 0; i < kNavStreamCount; ++i) {
-      if (const NavSensorConfig* c = linkOf(config_, static_cast<NavStream>(i)))
+      if (const NavSensorConfig* c = config_.link(static_cast<NavStream>(i)))
         links_[i].opened = open_(c->transport);
     }
   } catch (...) {
@@ -109,7 +90,7 @@ void NavSensorSuite::consume(NavStream stream, const std::uint8_t* data, std::si
 }
 
 bool NavSensorSuite::configured(NavStream stream) const noexcept {
-  return linkOf(config_, stream) != nullptr;
+  return config_.link(stream) != nullptr;
 }
 
 NavCounters NavSensorSuite::counters(NavStream stream) const noexcept {

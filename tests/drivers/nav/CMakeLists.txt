@@ -12,4 +12,5 @@ uvms_gtest(vnymr_imu_driver_test SOURCES vnymr_imu_driver_test.cpp DEPS uvms::na
 uvms_gtest(nav_stream_test SOURCES nav_stream_test.cpp DEPS uvms::nav)
 uvms_gtest(nav_sensor_suite_test SOURCES nav_sensor_suite_test.cpp DEPS uvms::nav)
 uvms_gtest(nav_recording_test SOURCES nav_recording_test.cpp DEPS uvms::nav)
+uvms_gtest(nav_sample_encoder_test SOURCES nav_sample_encoder_test.cpp DEPS uvms::nav)
 uvms_gtest(nav_sample_recorder_test SOURCES nav_sample_recorder_test.cpp DEPS uvms::nav)
