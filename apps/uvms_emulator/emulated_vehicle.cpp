@@ -10,18 +10,64 @@
 #include "drivers/can/cia402_config.hpp"
 #include "drivers/can/dronecan_thrusters.hpp"
 #include "drivers/can/slcan_transport.hpp"
+#include "drivers/cp/cp_meter_config.hpp"
+#include "drivers/hardware/navigation_wiring.hpp"
 #include "drivers/serial/bravo_config.hpp"
 #include "drivers/serial/udp_transport.hpp"
 #include "drivers/sim/emulators/bravo_arm_emulator.hpp"
 #include "drivers/sim/emulators/bravo_ft_emulator.hpp"
 #include "drivers/sim/emulators/cia402_drive_emulator.hpp"
+#include "drivers/sim/emulators/cp_meter_emulator.hpp"
 #include "drivers/sim/emulators/dronecan_esc_emulator.hpp"
+#include "drivers/sim/emulators/nav_sensor_emulator.hpp"
 
 namespace uvms::apps {
 
 using namespace drivers::emulators;
 using drivers::ByteTransportConfig;
 using drivers::CanTransportConfig;
+
+namespace {
+
+// A pseudo-terminal linked where the driver will open it (the folder made).
+std::unique_ptr<PtyPort> openPty(const std::string& link) {
+  const std::filesystem::path folder = std::filesystem::path(link).parent_path();
+  if (!folder.empty()) {
+    std::filesystem::create_directories(folder);
+  }
+  return std::make_unique<PtyPort>(link);
+}
+
+// A device that only talks reaches a UDP driver from the driver's peer
+// address (which must be this machine's loopback the driver listens to) to
+// the port the driver binds (which must be fixed).
+void checkStreamTransport(const ByteTransportConfig& config, const ConfigNode& where) {
+  if (config.type != ByteTransportConfig::Type::kUdp) {
+    return;
+  }
+  if (config.address != "127.0.0.1") {
+    where["address"].fail("the emulator sends from 127.0.0.1: the driver must listen to it");
+  }
+  if (config.local_port == 0) {
+    (where.has("local_port") ? where["local_port"] : where)
+        .fail("the emulator sends to the driver's local_port: give it a fixed port, not 0");
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<drivers::ByteTransport> EmulatedVehicle::openStream(
+    const ByteTransportConfig& config, Stream& stream) {
+  if (config.type == ByteTransportConfig::Type::kSerial) {
+    auto pty = openPty(config.device);
+    stream.pty = pty->slavePath();
+    stream.link = pty->linkPath();
+    return pty;
+  }
+  stream.udp_from = config.address + ":" + std::to_string(config.port);
+  stream.udp_to = "127.0.0.1:" + std::to_string(config.local_port);
+  return std::make_unique<drivers::UdpTransport>("127.0.0.1", config.local_port, config.port);
+}
 
 drivers::CanBus& EmulatedVehicle::busNamed(const std::string& name) {
   for (Bus& bus : buses_) {
@@ -33,8 +79,10 @@ drivers::CanBus& EmulatedVehicle::busNamed(const std::string& name) {
 }
 
 EmulatedVehicle::EmulatedVehicle(const ConfigNode& root, const Model& model,
-                                 drivers::sim::Simulator& sim) {
-  root.expectOnly({"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston"});
+                                 drivers::sim::Simulator& sim,
+                                 const ConfigNode& navigation_sensors) {
+  root.expectOnly({"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston", "cp_meter",
+                   "navigation_sensors"});
   // Everything is parsed and checked before a wire opens.
   std::vector<std::pair<std::string, CanTransportConfig>> buses;
   if (const auto node = root.optional("can_buses")) {
@@ -85,14 +133,31 @@ EmulatedVehicle::EmulatedVehicle(const ConfigNode& root, const Model& model,
     eca_piston_bus = busOf(*node);
   }
 
-  // A pseudo-terminal linked where the driver will open it (the folder made).
-  auto openPty = [](const std::string& link) {
-    const std::filesystem::path folder = std::filesystem::path(link).parent_path();
-    if (!folder.empty()) {
-      std::filesystem::create_directories(folder);
+  std::optional<drivers::CpMeterConfig> cp_meter;
+  if (const auto node = root.optional("cp_meter")) {
+    cp_meter = drivers::loadCpMeterConfig(*node);
+    checkStreamTransport(cp_meter->transport, (*node)["transport"]);
+  }
+  // Only the sensors the file wires are served: the others keep the
+  // vehicle's device paths, which are not the emulator's to take.
+  const auto wired = drivers::navigationTransports(root);
+  const drivers::NavSensorsConfig navigation =
+      drivers::navigationSensorsOnHardware(navigation_sensors, root);
+  std::vector<std::pair<drivers::NavStream, ByteTransportConfig>> sensors;
+  for (const auto& [name, transport] : wired) {
+    const ConfigNode where = root["navigation_sensors"][name];
+    drivers::NavStream stream{};
+    if (!drivers::parseNavStream(name, stream)) {
+      where.fail("the emulator has no INS solution to serve (INS mode)");
     }
-    return std::make_unique<PtyPort>(link);
-  };
+    if (stream == drivers::NavStream::kDvl &&
+        navigation.dvl->link.format != drivers::NavFormat::kPd0) {
+      navigation_sensors["dvl"]["format"].fail("the emulator writes the DVL's ensembles as PD0");
+    }
+    checkStreamTransport(transport, where);
+    sensors.emplace_back(stream, transport);
+  }
+
   for (const auto& [name, config] : buses) {
     auto pty = openPty(config.device);
     Bus bus;
@@ -180,9 +245,42 @@ EmulatedVehicle::EmulatedVehicle(const ConfigNode& root, const Model& model,
     addDevice(std::make_unique<BravoArmEmulator>(arm, *bravo_link_, *bravo_plant_), "");
     addDevice(std::make_unique<BravoFtEmulator>(bravo->ft_device_id, *bravo_link_, *ft_plant_), "");
   }
+  if (!sensors.empty()) {
+    // Each sample comes at its measurement with its measurement time; its
+    // sensor's emulator adds the latency the driver will take off.
+    drivers::sim::DriverSettings settings;
+    settings.at_measurement = true;
+    if (navigation.gps) {
+      settings.gps_fix_stddev = navigation.gps->fix_stddev;
+    }
+    sim.navigationSensors().setDriverSettings(settings);
+    navigation_ = std::make_unique<NavigationEmulator>(sim.navigationSensors(), navigation);
+  }
+  for (const auto& [stream, transport] : sensors) {
+    Stream wire;
+    wire.name = drivers::navStreamName(stream);
+    auto sensor = std::make_unique<NavSensorEmulator>(stream, navigation.link(stream)->latency,
+                                                      openStream(transport, wire));
+    wire.stats = &sensor->streamStats();
+    navigation_->connect(*sensor);
+    streams_.push_back(wire);
+    addDevice(std::move(sensor), "");
+  }
+  if (cp_meter) {
+    Stream wire;
+    wire.name = "cp_meter";
+    auto meter = std::make_unique<CpMeterEmulator>(cp_meter->line, sim.cpMeter(),
+                                                   openStream(cp_meter->transport, wire));
+    wire.stats = &meter->streamStats();
+    streams_.push_back(wire);
+    addDevice(std::move(meter), "");
+  }
 }
 
 void EmulatedVehicle::update(double now) noexcept {
+  if (navigation_) {
+    navigation_->poll(now);
+  }
   for (const auto& device : devices_) {
     device->update(now);
   }
@@ -213,6 +311,19 @@ void EmulatedVehicle::writePorts(std::ostream& out) const {
   if (bravo_link_) {
     json.key("bravo").value(bravo_wire_);
   }
+  json.key("streams").beginObject();
+  for (const Stream& stream : streams_) {
+    json.key(stream.name).beginObject();
+    if (!stream.pty.empty()) {
+      json.key("pty").value(stream.pty);
+      json.key("link").value(stream.link);
+    } else {
+      json.key("udp_from").value(stream.udp_from);
+      json.key("udp_to").value(stream.udp_to);
+    }
+    json.endObject();
+  }
+  json.endObject();
   std::vector<std::string> names;
   for (const auto& device : devices_) {
     names.emplace_back(device->name());
@@ -235,6 +346,17 @@ void EmulatedVehicle::writeStats(std::ostream& out) const {
     json.key("suppressed").value(static_cast<double>(s.suppressed));
     json.key("corrupted").value(static_cast<double>(s.corrupted));
     json.key("late_dropped").value(static_cast<double>(s.late_dropped));
+    json.endObject();
+  }
+  json.endArray();
+  json.key("streams").beginArray();
+  for (const Stream& stream : streams_) {
+    json.beginObject();
+    json.key("name").value(stream.name);
+    json.key("samples").value(static_cast<double>(stream.stats->samples));
+    json.key("bytes").value(static_cast<double>(stream.stats->bytes));
+    json.key("dropped").value(static_cast<double>(stream.stats->dropped));
+    json.key("dropped_bytes").value(static_cast<double>(stream.stats->dropped_bytes));
     json.endObject();
   }
   json.endArray();

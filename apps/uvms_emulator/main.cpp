@@ -6,8 +6,10 @@
 //                 [--faults FILE] [--ports FILE] [--duration S] [--rate HZ]
 //
 // --hardware is the hardware YAML the drivers will open (default
-// girona1000_hw_emulated.yaml): its slcan buses become pseudo-terminals
-// linked at their device paths, its Bravo address is bound here. The plant
+// girona1000_hw_emulated.yaml): its slcan buses, CP meter and the navigation
+// sensors it wires (formats and latencies from the configuration's
+// navigation.yaml) become pseudo-terminals linked at their device paths,
+// its Bravo address is bound here. The plant
 // and scenario are the configuration's `sim` files, as `uvms_mission --sim`
 // uses them, stepped in real time. --ports writes the wires as JSON once
 // they are open; SIGINT/SIGTERM (or --duration) end it, printing each
@@ -96,7 +98,8 @@ int run(int argc, char** argv) {
       cli.value("--hardware", uvms::apps::defaultConfigFile("girona1000_hw_emulated.yaml")));
 
   uvms::drivers::sim::Simulator sim(model, plant, scenario);
-  uvms::apps::EmulatedVehicle vehicle(hardware, model, sim);
+  const uvms::ConfigNode navigation = uvms::ConfigNode::loadFile(files["navigation"].asPath());
+  uvms::apps::EmulatedVehicle vehicle(hardware, model, sim, navigation["sensors"]);
   uvms::drivers::emulators::FaultSchedule faults;
   if (cli.has("--faults")) {
     faults = uvms::drivers::emulators::FaultSchedule(

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "drivers/can/can_transport_config.hpp"
+#include "drivers/hardware/navigation_wiring.hpp"
 #include "drivers/serial/transport_config.hpp"
 
 namespace uvms::drivers {
@@ -20,7 +21,8 @@ std::vector<Device*> VehicleHardware::devices() const {
 }
 
 VehicleHardware openVehicleHardware(const ConfigNode& root, const Model& model) {
-  root.expectOnly({"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston", "cp_meter"});
+  root.expectOnly({"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston", "cp_meter",
+                   "navigation_sensors"});
   // Parse everything before opening anything.
   std::map<std::string, CanTransportConfig> buses;
   if (const auto node = root.optional("can_buses")) {
@@ -62,6 +64,9 @@ VehicleHardware openVehicleHardware(const ConfigNode& root, const Model& model) 
   if (const auto node = root.optional("cp_meter")) {
     cp_meter = loadCpMeterConfig(*node);
   }
+  // Only checked: the navigation opens these wires itself, with navigation.yaml's
+  // sensors (navigationSensorsOnHardware).
+  static_cast<void>(navigationTransports(root));
 
   VehicleHardware hw;
   for (const auto& [name, config] : buses) {

@@ -5,7 +5,9 @@
 // sensor on one BPL link, the ECA arm and piston as CiA 402 drives, and the
 // DroneCAN thrusters, the CP probe's meter on its serial line (or UDP).
 // Every section is optional, so a bench set-up can open just the device on
-// the table. The same Device interfaces as drivers/sim.
+// the table. The same Device interfaces as drivers/sim. The file's
+// `navigation_sensors:` wires are validated here but opened by the
+// navigation (navigation_wiring.hpp).
 
 #include <map>
 #include <memory>

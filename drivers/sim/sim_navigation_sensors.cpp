@@ -99,12 +99,13 @@ SimNavigationSensors::SimNavigationSensors(const NavigationSensorParameters& par
 }
 
 template <class Sample>
-void SimNavigationSensors::send(Wire<Sample>& wire, Output output, double arrival,
+void SimNavigationSensors::send(Wire<Sample>& wire, Output output, double t, double latency,
                                 const Sample& sample) noexcept {
   if (wire.size == wire.items.size()) {
     ++overflows_;
     return;
   }
+  const double arrival = driver_.at_measurement ? t : t + latency;
   wire.items[wire.size++] = InFlight<Sample>{arrival, output, sample};
 }
 
@@ -170,7 +171,7 @@ void SimNavigationSensors::measureIns(double t, const PlantState& state, bool up
                            gaussian3(imu_noise_, errors_.gyro_noise);
     imu.specific_force = mount.rotation.transpose() * force_body + accel_bias_ +
                          gaussian3(imu_noise_, errors_.accel_noise);
-    send(imu_wire_, Output::kImu, t + parameters_.imu.latency, imu);
+    send(imu_wire_, Output::kImu, t, parameters_.imu.latency, imu);
 
     // The INS's attitude output: its error is mostly slow (the INS's own
     // filter), with a heading offset for the run.
@@ -181,7 +182,7 @@ void SimNavigationSensors::measureIns(double t, const PlantState& state, bool up
     navigation::AttitudeSample attitude;
     attitude.stamp = t;
     attitude.orientation = Eigen::Quaterniond(error * rotation * mount.rotation).normalized();
-    send(aiding_wire_, Output::kAttitude, t + parameters_.imu.latency,
+    send(aiding_wire_, Output::kAttitude, t, parameters_.imu.latency,
          navigation::AidingSample(attitude));
   }
   has_previous_imu_ = true;
@@ -205,7 +206,7 @@ void SimNavigationSensors::measureDvl(double t, const PlantState& state, bool up
                    gaussian3(dvl_noise_, errors_.dvl_velocity_noise);
     dvl.altitude = altitude + dvl_noise_.gaussian(errors_.dvl_altitude_noise);
   }
-  send(aiding_wire_, Output::kDvl, t + parameters_.dvl.latency, navigation::AidingSample(dvl));
+  send(aiding_wire_, Output::kDvl, t, parameters_.dvl.latency, navigation::AidingSample(dvl));
 }
 
 void SimNavigationSensors::measurePressure(double t, const PlantState& state, bool up) noexcept {
@@ -216,7 +217,7 @@ void SimNavigationSensors::measurePressure(double t, const PlantState& state, bo
   depth.stamp = t;
   depth.depth = pointPosition(state, parameters_.pressure_mount.lever_arm).z() + depth_bias_ +
                 pressure_noise_.gaussian(errors_.depth_noise);
-  send(aiding_wire_, Output::kPressure, t + parameters_.pressure.latency,
+  send(aiding_wire_, Output::kPressure, t, parameters_.pressure.latency,
        navigation::AidingSample(depth));
 }
 
@@ -232,7 +233,7 @@ void SimNavigationSensors::measureGps(double t, const PlantState& state, bool up
   fix.position.y() += gps_noise_.gaussian(errors_.gps_noise);
   fix.stddev = Eigen::Vector3d::Constant(driver_.gps_fix_stddev);
   fix.has_down = false;
-  send(aiding_wire_, Output::kGps, t + parameters_.gps.latency, navigation::AidingSample(fix));
+  send(aiding_wire_, Output::kGps, t, parameters_.gps.latency, navigation::AidingSample(fix));
 }
 
 namespace {
@@ -256,7 +257,9 @@ void SimNavigationSensors::deliver(Wire<Sample>& wire, double now, Queue& queue)
     InFlight<Sample>& item = wire.items[i];
     if (item.arrival <= now + kSlack) {
       // A driver stamps with the time it read the sample, minus its latency.
-      setStamp(item.sample, now - driverLatency(item.output));
+      if (!driver_.at_measurement) {
+        setStamp(item.sample, now - driverLatency(item.output));
+      }
       (void)queue.push(item.sample);  // a full queue counts the loss itself
     } else {
       wire.items[kept++] = item;

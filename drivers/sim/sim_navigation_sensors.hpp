@@ -48,6 +48,11 @@ struct DriverSettings {
   /// [m] the one-sigma a GPS fix is reported with (the GPS driver's
   /// fix_stddev at HDOP 1).
   double gps_fix_stddev = 0.25;
+  /// True: every sample reaches poll() at its measurement, stamped with its
+  /// measurement time, and the latencies (the plant's and the ones above)
+  /// are not applied: for the emulator, which puts the samples on their
+  /// wires and adds the latency there (drivers/sim/emulators).
+  bool at_measurement = false;
 };
 
 /// NavigationSensors of the simulator.
@@ -91,8 +96,10 @@ class SimNavigationSensors final : public NavigationSensors {
     std::array<InFlight<Sample>, kInFlight * kNavigationSensorCount> items{};
     std::size_t size = 0;
   };
+  /// Puts a sample measured at `t` in flight for `latency` [s] (none at_measurement).
   template <class Sample>
-  void send(Wire<Sample>& wire, Output output, double arrival, const Sample& sample) noexcept;
+  void send(Wire<Sample>& wire, Output output, double t, double latency,
+            const Sample& sample) noexcept;
   /// Moves what has arrived by `now` into `queue`, stamped as a driver would.
   template <class Sample, class Queue>
   void deliver(Wire<Sample>& wire, double now, Queue& queue) noexcept;

@@ -42,9 +42,19 @@ uvms_pytest(interop_dronecan_thrusters FILE test_dronecan_thrusters.py
 uvms_pytest(interop_cia402_canopen FILE test_cia402_canopen.py
   ARGS --uvms-hw $<TARGET_FILE:uvms_hw>)
 # The device emulators (issue 20): uvms_emulator against the canopen and
-# dronecan packages and bplsdk, and uvms_hw list against the whole emulated vehicle.
+# dronecan packages, bplsdk, pynmea2 and dolfyn, and our own drivers against
+# the whole emulated vehicle: uvms_hw list, the CP meter's driver
+# (cp_meter_tool, below) and the navigation (nav_wire_tool).
+add_executable(nav_wire_tool nav_wire_tool.cpp)
+target_link_libraries(nav_wire_tool PRIVATE uvms::hardware uvms_app_common)
+uvms_target_warnings(nav_wire_tool)
 uvms_pytest(interop_uvms_emulator FILE test_uvms_emulator.py
   ARGS --uvms-emulator $<TARGET_FILE:uvms_emulator> --uvms-hw $<TARGET_FILE:uvms_hw>)
+if(TEST interop_uvms_emulator)
+  set_property(TEST interop_uvms_emulator APPEND PROPERTY ENVIRONMENT
+    "UVMS_NAV_WIRE_TOOL=$<TARGET_FILE:nav_wire_tool>"
+    "UVMS_CP_METER_TOOL=$<TARGET_FILE:cp_meter_tool>")
+endif()
 
 # Task priority (issue 3): uvms_tp against numpy on Pinocchio's kinematics.
 uvms_pytest(interop_uvms_tp_vs_numpy FILE test_uvms_tp_numpy.py)

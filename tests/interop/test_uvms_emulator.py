@@ -2,13 +2,19 @@
 uvms_hw: the `canopen` package as a CANopen master driving an emulated
 CiA 402 drive, the `dronecan` package decoding and commanding an emulated
 ESC (its CRCs, tail bytes and transfer IDs checked by it), Blueprint Lab's
-bplprotocol (bplsdk) talking BPL to the emulated Bravo over UDP, and
-`uvms_hw list` finding every device of the emulated vehicle ok.
+bplprotocol (bplsdk) talking BPL to the emulated Bravo over UDP, pynmea2
+and dolfyn reading the navigation sensors' streams off their ptys with
+pyserial, and our own drivers end to end: `uvms_hw list` finding every
+device of the emulated vehicle ok, the CP meter's lines through our
+CpMeterDriver (cp_meter_tool), the navigation sensors through our
+NavSensorSuite and FilteredNavigation reaching a valid navigation
+(nav_wire_tool).
 
 Each test starts its own emulator on a hardware YAML of its own (ptys linked
 in the test's folder, a free UDP port), waits for its --ports file and ends
 it with SIGTERM. Waits are bounded polls."""
 import json
+import math
 import os
 import signal
 import socket
@@ -19,12 +25,23 @@ import time
 import can
 import canopen
 import dronecan
+import numpy as np
+import pynmea2
 import pytest
+import scipy.integrate
+import serial
 from bplsdk.bplprotocol import BPLProtocol, PacketID, PacketReader
 from dronecan.transport import Frame, Transfer
+from pynmea2.types.proprietary import ash
 
 from conftest import source_dir
 from hw_peers import wait_until
+
+# dolfyn 1.3.0 predates NumPy 2 and SciPy 1.14 (as in test_pd0_dolfyn.py).
+np.RankWarning = np.exceptions.RankWarning
+np.NaN = np.nan
+scipy.integrate.cumtrapz = scipy.integrate.cumulative_trapezoid
+import dolfyn  # noqa: E402
 
 ESC_STATUS, NODE_STATUS, RAW_COMMAND, GET_NODE_INFO = 1034, 341, 1030, 1
 
@@ -106,7 +123,7 @@ def test_uvms_hw_list_finds_every_emulated_device_ok(request, emulator_factory):
     out = json.loads(result.stdout)
     states = {d["name"]: d["state"] for d in out["devices"]}
     assert states == {"thrusters": "ok", "eca_arm": "ok", "eca_piston": "ok", "bravo": "ok",
-                      "bravo_ft": "ok"}
+                      "bravo_ft": "ok", "cp_meter": "ok"}
     thrusters = next(d for d in out["devices"] if d["name"] == "thrusters")
     assert [n["node_id"] for n in thrusters["nodes"]] == [20, 21, 22, 23, 24, 25]
     assert all(n.get("name") == "uvms_emulator.esc" for n in thrusters["nodes"])
@@ -182,15 +199,19 @@ def test_a_scheduled_fault_is_what_uvms_hw_list_reports(request, tmp_path, emula
     assert bravo["sent"] == 0 and bravo["suppressed"] > 0
 
 
-def test_a_bad_fault_schedule_is_refused_naming_the_line(request, tmp_path):
-    hardware, _, _ = emulated_hardware(tmp_path, {"thrusters"})
+@pytest.mark.parametrize("section, entry, error", [
+    ("thrusters", "{at: 1.0, target: esc9, fault: silent}", "no emulated device or bus 'esc9'"),
+    # A navigation sensor has no fault report on its wire.
+    ("navigation_sensors", "{at: 1.0, target: dvl, fault: fault}", "'dvl' has no fault report"),
+])
+def test_a_bad_fault_schedule_is_refused_naming_the_line(request, tmp_path, section, entry, error):
+    hardware, _, _ = emulated_hardware(tmp_path, {section})
     faults = tmp_path / "faults.yaml"
-    faults.write_text("faults:\n  - {at: 1.0, target: esc9, fault: silent}\n")
+    faults.write_text(f"faults:\n  - {entry}\n")
     result = subprocess.run([emulator_binary(request), "--hardware", hardware, "--faults", str(faults),
                              "--duration", "1"], capture_output=True, text=True, timeout=60)
     assert result.returncode == 1
-    assert "faults.yaml:2" in result.stderr and "no emulated device or bus 'esc9'" in result.stderr, \
-        result.stderr
+    assert "faults.yaml:2" in result.stderr and error in result.stderr, result.stderr
 
 
 def test_canopen_master_drives_an_emulated_cia402_drive(emulator_factory):
@@ -362,3 +383,182 @@ def test_bplprotocol_talks_to_the_emulated_bravo(emulator_factory):
         assert wait_until(lambda: ask(0x07, [PacketID.MODE])[0][2] == bytes([0x03]), timeout=2)
     finally:
         sock.close()
+
+
+# The navigation sensors and the CP meter (issues 19 and 20).
+
+def capture(links, seconds):
+    """Every byte that arrives on each pty link within `seconds`, read with
+    pyserial from the moment the link is opened and flushed."""
+    ports = {name: serial.Serial(path, 115200, timeout=0) for name, path in links.items()}
+    try:
+        for port in ports.values():
+            port.reset_input_buffer()
+        data = {name: bytearray() for name in ports}
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            for name, port in ports.items():
+                data[name] += port.read(65536)
+            time.sleep(0.005)
+        return data
+    finally:
+        for port in ports.values():
+            port.close()
+
+
+def sentences(data):
+    """The whole NMEA lines of a capture (the first may have been cut by
+    the flush at open, the last by the end of the capture)."""
+    lines = bytes(data).split(b"\r\n")[1:-1]
+    return [line.decode("ascii") for line in lines]
+
+
+def ensembles(data):
+    """The complete PD0 ensembles of a capture, found by their header and
+    length and kept only when their checksum (the byte sum) holds."""
+    out, at = [], 0
+    while True:
+        at = data.find(b"\x7f\x7f", at)
+        if at < 0 or at + 4 > len(data):
+            return out
+        length = struct.unpack_from("<H", data, at + 2)[0]
+        end = at + length + 2
+        if end <= len(data) and sum(data[at:at + length]) & 0xFFFF == struct.unpack_from(
+                "<H", data, at + length)[0]:
+            out.append(bytes(data[at:end]))
+            at = end
+        else:
+            at += 1
+
+
+def angle_difference(a, b):
+    return (a - b + 180.0) % 360.0 - 180.0
+
+
+NAV_SENSORS = ("imu", "dvl", "ahrs", "gps", "depth")
+
+
+# The scenario's vehicle starts at 2.2 m depth heading east (90 deg) over a
+# 5 m seabed in a 0.02 m/s current (apps/config/sim/default_scenario.yaml).
+# With its thrusters idle it rises on its 5 N of net buoyancy
+# (girona1000_plant.yaml): about 2 cm/s after 4 s here, 0.3 m in 9 s.
+START_DEPTH = 2.2
+
+
+def test_navigation_sensors_stream_their_formats_on_their_ptys(emulator_factory, tmp_path):
+    emulator, _, _, _ = emulator_factory({"navigation_sensors"})
+    links = {name: emulator.ports["streams"][name]["link"] for name in NAV_SENSORS}
+    seconds = 4.0
+    data = capture(links, seconds)
+
+    # IMU: $VNYMR at 100 Hz ([SCN] ins rate). pynmea2 has no VNYMR type:
+    # its framing and checksum, then the twelve fields.
+    imu = sentences(data["imu"])
+    assert 0.75 * 100 * seconds < len(imu) < 1.1 * 100 * seconds, len(imu)
+    for line in imu:
+        match = pynmea2.NMEASentence.sentence_re.match(line)
+        assert match and match.group("sentence_type").rstrip(",") == "VNYMR", line
+        assert int(match.group("checksum"), 16) == pynmea2.NMEASentence.checksum(
+            match.group("nmea_str"))
+        fields = [float(x) for x in match.group("data").split(",")]
+        assert len(fields) == 12
+        # Holding still: the specific force is gravity's, the rates small.
+        assert 9.5 < math.sqrt(sum(f * f for f in fields[6:9])) < 10.1, line
+        assert max(abs(w) for w in fields[9:12]) < 0.05, line
+
+    # AHRS: $PASHR at the INS's 100 Hz. The INS is mounted rolled and
+    # yawed by pi (navigation.yaml, filter.attitude.mount rpy [pi, 0, pi]):
+    # its own heading is the vehicle's plus 180 deg, 270 deg, within the
+    # scenario's 0.5 deg heading bias and drift.
+    ahrs = [pynmea2.parse(line, check=True) for line in sentences(data["ahrs"])]
+    assert 0.75 * 100 * seconds < len(ahrs) < 1.1 * 100 * seconds, len(ahrs)
+    assert all(isinstance(m, ash.ASHRATT) for m in ahrs)
+    assert all(abs(angle_difference(m.true_heading, 270.0)) < 3.0 for m in ahrs)
+    assert all(abs(angle_difference(abs(m.roll), 180.0)) < 3.0 and abs(m.pitch) < 3.0
+               for m in ahrs)
+
+    # Depth: $YXDPT at 5 Hz ([SCN] pressure rate); the pressure sensor is
+    # 0.42 m above base_link (navigation.yaml filter.depth.mount). From the
+    # start depth, rising.
+    depth = [pynmea2.parse(line, check=True) for line in sentences(data["depth"])]
+    assert 0.6 * 5 * seconds < len(depth) < 1.3 * 5 * seconds, len(depth)
+    assert all(isinstance(m, pynmea2.DPT) for m in depth)
+    depths = [float(m.depth) for m in depth]
+    sensor_start = START_DEPTH - 0.42
+    assert abs(depths[0] - sensor_start) < 0.1, depths
+    assert all(sensor_start - 0.5 < d < sensor_start + 0.05 for d in depths), depths
+
+    # GPS: the antenna is under water, so no fix and not a byte.
+    assert len(data["gps"]) == 0
+
+    # DVL: PD0 ensembles at 8 Hz ([SCN] dvl rate) read in dolfyn: bottom
+    # lock at the seabed 5 m down, from the head 0.44 m below base_link.
+    dvl = ensembles(data["dvl"])
+    assert 0.6 * 8 * seconds < len(dvl) < 1.3 * 8 * seconds, len(dvl)
+    path = tmp_path / "dvl.pd0"
+    path.write_bytes(b"".join(dvl))
+    ds = dolfyn.read(str(path))
+    assert ds.attrs["coord_sys"] == "inst" and ds.attrs["beam_angle"] == 25
+    n = ds["vel_bt"].shape[1]
+    assert n >= len(dvl) - 1  # dolfyn needs a successor to accept an ensemble
+    numbers = [int(x) for x in ds["number"].values]
+    assert numbers == list(range(numbers[0], numbers[0] + n))  # none lost, in order
+    assert np.all(np.abs(ds["vel_bt"].values[:3, :]) < 0.1)
+    altitude = 5.0 - START_DEPTH - 0.44
+    assert np.all((ds["dist_bt"].values > altitude - 0.05) & (ds["dist_bt"].values < altitude + 0.5))
+
+
+def test_our_drivers_read_the_emulated_navigation_and_cp_meter(emulator_factory):
+    """The real drivers on the emulated wires: NavSensorSuite and the
+    FilteredNavigation the mission flies on reach a valid navigation at the
+    scenario's pose; CpMeterDriver reads the meter's lines, open circuit
+    (the probe touches nothing): floating, never settled."""
+    emulator, hardware, _, _ = emulator_factory({"navigation_sensors", "cp_meter"})
+    navigation = os.path.join(source_dir(), "apps", "config", "navigation.yaml")
+    nav = subprocess.run([os.environ["UVMS_NAV_WIRE_TOOL"], hardware, navigation, "5"],
+                         capture_output=True, text=True, timeout=60)
+    assert nav.returncode == 0, nav.stderr
+    out = json.loads(nav.stdout)
+    assert out["state"] == "ok", out
+    assert 0.0 < out["ok_at"] < 3.0, out
+    assert START_DEPTH - 0.6 < out["position"][2] < START_DEPTH + 0.05, out  # base_link, rising
+    assert abs(angle_difference(math.degrees(out["rpy"][2]), 90.0)) < 3.0, out
+    assert max(abs(v) for v in out["velocity"]) < 0.15, out
+    for name in ("imu", "dvl", "ahrs", "depth"):
+        counters = out["streams"][name]
+        assert counters["samples"] > 0, (name, counters)
+        assert counters.get("bad_checksum", 0) == 0, (name, counters)
+
+    link = emulator.ports["streams"]["cp_meter"]["link"]
+    meter = subprocess.run([os.environ["UVMS_CP_METER_TOOL"], "read", link, "20", "10"],
+                           capture_output=True, text=True, timeout=60)
+    assert meter.returncode == 0, meter.stderr
+    lines = [json.loads(line) for line in meter.stdout.splitlines()[1:]]
+    readings, stats = lines[:-1], lines[-1]
+    assert stats["readings"] == 20 and stats["bad_checksum"] == 0, stats
+    assert stats["wrong_layout"] == 0 and stats["bad_value"] == 0, stats
+    potentials = [r["potential"] for r in readings]
+    # Open circuit (scenario cp_survey.meter): about -0.5 V, wandering.
+    assert all(-1.5 < p < 0.5 for p in potentials), potentials
+    assert len(set(potentials)) > 10, potentials
+
+    stats = json.loads(emulator.close().splitlines()[-2])
+    streams = {s["name"]: s for s in stats["streams"]}
+    assert set(streams) == {"imu", "dvl", "ahrs", "gps", "depth", "cp_meter"}
+    assert streams["dvl"]["samples"] > 0 and streams["dvl"]["bytes"] > 0
+    assert streams["gps"]["samples"] == 0
+
+
+def test_a_silenced_dvl_stops_its_bytes(emulator_factory, tmp_path):
+    faults = tmp_path / "faults.yaml"
+    faults.write_text("faults:\n  - {at: 0.0, target: dvl, fault: silent}\n")
+    emulator, _, _, _ = emulator_factory({"navigation_sensors"}, extra=("--faults", str(faults)))
+    links = {name: emulator.ports["streams"][name]["link"] for name in ("dvl", "depth")}
+    data = capture(links, 2.0)
+    assert len(data["dvl"]) == 0
+    assert len(sentences(data["depth"])) >= 5  # the others go on
+    stats = json.loads(emulator.close().splitlines()[-2])
+    dvl = next(d for d in stats["devices"] if d["name"] == "dvl")
+    assert dvl["sent"] == 0 and dvl["suppressed"] > 0
+    assert next(s for s in stats["streams"] if s["name"] == "dvl")["bytes"] == 0
+

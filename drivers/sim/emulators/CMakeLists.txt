@@ -1,6 +1,7 @@
 # uvms::emulators — the devices of the vehicle emulated on their real wire
 # protocols (DroneCAN ESCs and CiA 402 drives over slcan on pseudo-terminals,
-# the Bravo 7 and its FT sensor over BPL on UDP), fed by the plant through
+# the Bravo 7 and its FT sensor over BPL on UDP, the navigation sensors and
+# the CP meter in their formats on ptys or UDP), fed by the plant through
 # small interfaces, with fault injection on the wire; uvms_emulator serves
 # the simulator's plant through them.
 uvms_library(uvms_emulators ALIAS emulators
@@ -9,8 +10,12 @@ uvms_library(uvms_emulators ALIAS emulators
     bravo_ft_emulator.cpp
     canopen_object_dictionary.cpp
     cia402_drive_emulator.cpp
+    cp_meter_emulator.cpp
     device_plants.cpp
     dronecan_esc_emulator.cpp
     fault_schedule.cpp
+    nav_sensor_emulator.cpp
+    navigation_emulator.cpp
     pty_port.cpp
-  DEPS uvms::drivers uvms::transports uvms::core)
+    stream_output.cpp
+  DEPS uvms::drivers uvms::nav uvms::cp uvms::transports uvms::core)

@@ -28,6 +28,9 @@ class EmulatedDevice {
   /// Reads what arrived, runs the device's own timers and behaviour at
   /// `now` [s], transmits what is due. Never blocks, sleeps or allocates.
   virtual void update(double now) noexcept = 0;
+  /// Whether the device can report a fault of its own on its wire (the
+  /// schedule's `fault`); devices that only stream data cannot.
+  virtual bool reportsFaults() const noexcept { return true; }
   DeviceFaults& faults() noexcept { return faults_; }
   const DeviceFaults& faults() const noexcept { return faults_; }
   const EmulatorStats& stats() const noexcept { return stats_; }

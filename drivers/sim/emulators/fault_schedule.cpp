@@ -1,6 +1,7 @@
 #include "drivers/sim/emulators/fault_schedule.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace uvms::drivers::emulators {
 namespace {
@@ -45,6 +46,14 @@ FaultSchedule::FaultSchedule(const ConfigNode& root, const FaultTargets& targets
     }
     change.devices = &it->second;
     change.kind = parseKind(entry);
+    if (change.kind == FaultKind::kDeviceFault) {
+      for (const EmulatedDevice* device : it->second) {
+        if (!device->reportsFaults()) {
+          entry["fault"].fail("'" + std::string(device->name()) +
+                              "' has no fault report on its wire (silent, late, corrupt apply)");
+        }
+      }
+    }
     if (change.kind == FaultKind::kLate) {
       change.delay = entry.getInRange("delay", 1e-3, 60.0);
     } else if (entry.has("delay")) {

@@ -10,11 +10,13 @@
 //     - {at: 12.0, target: esc3, fault: clear}
 //
 // `at` [s] is emulator time (0 at its start); `target` a device name
-// (esc<index>, drive<node>, bravo, bravo_ft) or "bus:<name>" for every
-// device on a CAN bus of the hardware YAML; `fault` silent, late (needs
-// `delay` [s] > 0), corrupt, fault or clear (device_faults.hpp); `duration`
-// [s] (optional, not for clear) ends that fault again. Entries are applied
-// in time order (the file's order for equal times).
+// (esc<index>, drive<node>, bravo, bravo_ft, the navigation sensors imu,
+// dvl, ahrs, gps, depth, and cp_meter) or "bus:<name>" for every device on
+// a CAN bus of the hardware YAML; `fault` silent, late (needs `delay` [s] >
+// 0), corrupt, fault (refused for a device with no fault report on its
+// wire: the navigation sensors and the meter) or clear (device_faults.hpp);
+// `duration` [s] (optional, not for clear) ends that fault again. Entries
+// are applied in time order (the file's order for equal times).
 
 #include <map>
 #include <string>

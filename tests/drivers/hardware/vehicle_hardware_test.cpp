@@ -1,6 +1,7 @@
 // The hardware factory: the shipped girona1000_hw.yaml is valid, a bad file
 // is rejected before any transport opens, and a bench file (slcan on a pty,
-// the Bravo and the CP meter on UDP) opens every device.
+// the Bravo and the CP meter on UDP) opens every device, leaving the
+// navigation sensors' wires it names to the navigation.
 
 #include "drivers/hardware/vehicle_hardware.hpp"
 
@@ -43,6 +44,9 @@ TEST(VehicleHardware, BadFilesAreRejectedBeforeOpeningAnything) {
     EXPECT_NE(std::string(e.what()).find("no CAN bus 'vehicle'"), std::string::npos);
   }
   EXPECT_THROW(open("thrusterz: {}\n"), ConfigError);
+  EXPECT_THROW(open("navigation_sensors: {sonar: {type: serial, device: /dev/ttyS0}}\n"),
+               ConfigError);
+  EXPECT_THROW(open("navigation_sensors: {dvl: {type: udp, address: 127.0.0.1}}\n"), ConfigError);
   EXPECT_THROW(open("can_buses: {v: {type: carrier_pigeon}}\n"), ConfigError);
 }
 
@@ -64,7 +68,10 @@ TEST(VehicleHardware, BenchFileOpensEveryDevice) {
                            "cp_meter: {transport: {type: udp, address: 127.0.0.1, port: 6790}, "
                            "reference_electrode: Ag/AgCl/seawater, line: {address: --XDR, "
                            "fields: [U, '{potential}', V, CP], unit: V}, watchdog_timeout: 2, "
-                           "start_timeout: 5}\n";
+                           "start_timeout: 5}\n"
+                           // Validated, not opened here (the navigation opens it).
+                           "navigation_sensors: {dvl: {type: serial, device: /dev/does-not-exist, "
+                           "baud: 115200}}\n";
   {
     VehicleHardware hw =
         openVehicleHardware(ConfigNode::parse(yaml, "bench.yaml"), uvms::testing::girona1000());

@@ -192,6 +192,50 @@ TEST(SimNavigationSensors, StampsAreArrivalMinusTheConfiguredLatency) {
   EXPECT_GE(checked, 20);
 }
 
+// For the emulator: every sample reaches poll() in the tick it is measured
+// in, stamped with its measurement time (a multiple of its sensor's period),
+// whatever latencies the plant and the drivers have.
+TEST(SimNavigationSensors, AtMeasurementSamplesArriveAtOnceWithTheirMeasurementTime) {
+  Simulator sim(model(), defaultPlant(), defaultScenario());
+  ImuQueue imu;
+  AidingQueue aiding;
+  DriverSettings settings;
+  settings.latency = {0.004, 0.03, 0.01, 0.1};
+  settings.at_measurement = true;
+  sim.navigationSensors().setDriverSettings(settings);
+  // What was measured before the setting (at construction) keeps the plant's
+  // latency (at most 0.12 s): drained first.
+  sim.step(0.2);
+  sim.navigationSensors().poll(sim.clock().now(), imu, aiding);
+  int dvl = 0, depth = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double now = sim.clock().now();
+    imu.clear();
+    aiding.clear();
+    sim.navigationSensors().poll(now, imu, aiding);
+    for (std::size_t k = 0; k < imu.size(); ++k) {
+      EXPECT_GE(imu[k].stamp, now - kTick - 1e-9);
+      EXPECT_LE(imu[k].stamp, now + 1e-9);
+    }
+    for (std::size_t k = 0; k < aiding.size(); ++k) {
+      if (const auto* d = std::get_if<navigation::DvlSample>(&aiding[k])) {
+        EXPECT_NEAR(d->stamp, std::round(d->stamp * 8.0) / 8.0, 1e-9);  // [SCN] 8 Hz
+        EXPECT_GE(d->stamp, now - kTick - 1e-9);
+        ++dvl;
+      }
+      if (const auto* d = std::get_if<navigation::DepthSample>(&aiding[k])) {
+        EXPECT_NEAR(d->stamp, std::round(d->stamp * 5.0) / 5.0, 1e-9);  // [SCN] 5 Hz
+        EXPECT_GE(d->stamp, now - kTick - 1e-9);
+        ++depth;
+      }
+    }
+    sim.step(kTick);
+  }
+  // 3 s of ticks.
+  EXPECT_NEAR(dvl, 24, 1);
+  EXPECT_NEAR(depth, 15, 1);
+}
+
 // A dropout cuts the wire: nothing from that sensor while it lasts (a
 // sample measured just before it began may still arrive), the others go on.
 TEST(SimNavigationSensors, ADvlDropoutCutsOnlyTheDvl) {

@@ -12,12 +12,15 @@ namespace {
 
 class Dummy final : public EmulatedDevice {
  public:
-  explicit Dummy(const char* name) : name_(name) {}
+  explicit Dummy(const char* name, bool reports_faults = true)
+      : name_(name), reports_faults_(reports_faults) {}
   const char* name() const noexcept override { return name_; }
   void update(double) noexcept override {}
+  bool reportsFaults() const noexcept override { return reports_faults_; }
 
  private:
   const char* name_;
+  bool reports_faults_;
 };
 
 class FaultScheduleTest : public ::testing::Test {
@@ -26,6 +29,8 @@ class FaultScheduleTest : public ::testing::Test {
     targets_["esc3"] = {&esc_};
     targets_["drive5"] = {&drive_};
     targets_["bus:arm"] = {&drive_, &other_};
+    targets_["dvl"] = {&dvl_};
+    targets_["all"] = {&esc_, &drive_, &other_, &dvl_};
   }
   FaultSchedule load(const std::string& yaml) {
     return FaultSchedule(ConfigNode::parse(yaml, "faults.yaml"), targets_);
@@ -40,7 +45,7 @@ class FaultScheduleTest : public ::testing::Test {
     }
   }
 
-  Dummy esc_{"esc3"}, drive_{"drive5"}, other_{"drive6"};
+  Dummy esc_{"esc3"}, drive_{"drive5"}, other_{"drive6"}, dvl_{"dvl", false};
   FaultTargets targets_;
 };
 
@@ -96,6 +101,16 @@ TEST_F(FaultScheduleTest, BadEntriesAreErrorsNamingTheKey) {
   expectError("faults:\n  - {at: -1, target: esc3, fault: silent}\n", "at");
   expectError("faults:\n  - {at: 1, target: esc3, fault: clear, duration: 1}\n", "no duration");
   expectError("faults:\n  - {at: 1, target: esc3, fault: silent, when: 2}\n", "when");
+}
+
+// A device that only streams data (a navigation sensor, the CP meter) has
+// no fault report on its wire: `fault` on it is refused, the rest applies.
+TEST_F(FaultScheduleTest, AFaultForADeviceWithoutAFaultReportIsRefused) {
+  expectError("faults:\n  - {at: 1.0, target: dvl, fault: fault}\n", "'dvl' has no fault report");
+  expectError("faults:\n  - {at: 1.0, target: all, fault: fault}\n", "'dvl' has no fault report");
+  FaultSchedule schedule = load("faults:\n  - {at: 1.0, target: dvl, fault: silent}\n");
+  schedule.update(1.0);
+  EXPECT_TRUE(dvl_.faults().silent);
 }
 
 }  // namespace
