@@ -36,6 +36,8 @@ find_package(PkgConfig REQUIRED)
 # LCM 1.3.1 on Debian ships no CMake config; its .pc file needs glib's -dev package.
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 find_program(LCM_GEN lcm-gen REQUIRED)
+# Aravis 0.8 (GigE Vision cameras) ships only a .pc file, which needs libusb's -dev package.
+pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
 
 # Where the apps look for their default configuration when run from the build tree.
 set(UVMS_SOURCE_CONFIG_DIR ${PROJECT_SOURCE_DIR}/apps/config)

@@ -5,8 +5,10 @@
 #                     candump logs                      can/, serial/, common/
 #   uvms::drivers     the device drivers over them: Reach Bravo 7 (BPL),
 #                     DroneCAN thrusters, CiA 402 drives can/, serial/, common/
-#   uvms::vision      camera model, OpenCV capture, AprilTag detection and
-#                     frame recordings                  vision/
+#   uvms::vision      camera model, AprilTag detection and frame
+#                     recordings                        vision/
+#   uvms::camera      the camera drivers: OpenCV capture, Aravis (GigE
+#                     Vision), the camera source YAML   camera/
 #   uvms::hardware    every real device built from the hardware YAML hardware/
 #   uvms::cp          the CP probe's meter: line format and driver cp/
 #   uvms::sim         the simulator behind the same device interfaces  sim/
@@ -20,6 +22,7 @@ add_subdirectory(common)
 add_subdirectory(can)
 add_subdirectory(serial)
 add_subdirectory(vision)
+add_subdirectory(camera)  # uvms::camera, its own target (drivers/camera/CMakeLists.txt)
 add_subdirectory(hardware)
 add_subdirectory(sim)
 add_subdirectory(nav)  # uvms::nav, its own target (drivers/nav/CMakeLists.txt)

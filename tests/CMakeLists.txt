@@ -53,7 +53,8 @@ add_subdirectory(support)
 foreach(dir
     libuvms/common libuvms/config libuvms/model libuvms/kinematics libuvms/tp libuvms/force
     libuvms/vehicle libuvms/control libuvms/localization libuvms/navigation
-    drivers/common drivers/can drivers/serial drivers/hardware drivers/vision drivers/sim
+    drivers/common drivers/can drivers/serial drivers/hardware drivers/vision drivers/camera
+    drivers/sim
     drivers/nav drivers/cp
     mission/bt mission/nodes mission/runtime mission/trees
     apps interop e2e tools)

@@ -30,6 +30,11 @@ export CCACHE_NOHASHDIR=1
 # Every Debian package the build, the tests and the tools need. LCM's
 # pkg-config file requires glib's -dev package; lcm.jar comes from liblcm-java
 # and is what lcm-spy runs on, with jchart2d (libjchart2d-java) for its plots.
+# The camera drivers (docs/camera.md): Aravis for GigE Vision (its pkg-config
+# file requires libusb's -dev package, which libaravis-dev does not pull in);
+# GStreamer's base and good plugins for the emulator's raw RTP stream
+# (videoconvert, rtpvrawpay/depay, udpsrc/udpsink) and gst-launch-1.0, its
+# interop peer.
 DEBIAN_PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache clang-format git
   libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
@@ -37,6 +42,8 @@ DEBIAN_PACKAGES=(
   liblcm-dev liblcm-bin liblcm-java libjchart2d-java libglib2.0-dev default-jdk-headless
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   python3 python3-venv python3-dev can-utils graphviz
+  libaravis-dev libusb-1.0-0-dev gstreamer1.0-plugins-base gstreamer1.0-plugins-good
+  gstreamer1.0-tools
 )
 
 # For `cross` and `test`: the aarch64 compilers and qemu-user. The target's

@@ -25,3 +25,18 @@ extrinsic:
 # (10 cells, white margin included) filling the plate, so the black border
 # square (8 cells) is 0.15 m.
 tag: {family: tag36h11, size: 0.15}
+
+# The driver that delivers the frames on the vehicle (drivers/camera,
+# docs/camera.md); the simulator ignores it, and a hardware YAML's `camera`
+# section replaces it (girona1000_hw_emulated.yaml: the emulator's stream).
+# The forward camera is a GigE Vision camera: the scenario names it
+# "prosilica" (Allied Vision's GigE line), the URDF's second camera
+# "flir_spinnaker" (FLIR's GenICam SDK), both read through Aravis. Its id
+# is not public: the first camera found is opened (put the Aravis id,
+# "vendor-serial", or its IP address in camera_id when there are several).
+# rate: the scenario's 10 Hz. latency ESTIMATE: the camera's time stamp is
+# latched at the frame's start and the clock mapping keeps the fastest
+# frame's delay, so what is left is half an exposure (4 ms for 8 ms), the
+# sensor readout (about 4 ms) and the fastest transfer of 480 kB on
+# gigabit Ethernet (3.8 ms): 12 ms.
+source: {type: aravis, camera_id: "", rate: 10.0, timestamps: camera, buffers: 4, latency: 0.012}

@@ -3,6 +3,10 @@
 # set-up can keep only the device on the table. Numbers marked ESTIMATE have
 # no public source and must be checked against the real electronics.
 
+# camera: the forward camera's driver is camera.yaml's `source` (its GigE
+# camera through Aravis). A `camera:` section here, in the same format
+# (docs/camera.md), replaces it for this set-up.
+
 can_buses:
   # Thrusters and the ECA drives sit on the vehicle's CAN interfaces.
   vehicle: {type: socketcan, interface: can0}

@@ -11,6 +11,14 @@
 # F/T sensor and the drives at the vehicle's 0.1 s. The vehicle's own
 # timeouts stay in girona1000_hw.yaml.
 
+# The forward camera: the emulator streams what the simulated camera sees as
+# raw RTP video on UDP to 127.0.0.1:5600 (docs/camera.md, "The emulated
+# stream"); the vehicle reads it with the OpenCV driver instead of its GigE
+# camera (camera.yaml's `source`, which this section replaces). latency:
+# the measured delay from the exposure to the arrival of the frame
+# (render, send and receive; docs/camera.md).
+camera: {type: rtp_raw, address: 127.0.0.1, port: 5600, rate: 10.0, latency: 0.03}
+
 can_buses:
   vehicle: {type: slcan, device: /tmp/uvms_emulator/vehicle_can, baud: 115200, bitrate: 1000000}
   arm: {type: slcan, device: /tmp/uvms_emulator/arm_can, baud: 115200, bitrate: 1000000}

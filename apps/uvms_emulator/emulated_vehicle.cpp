@@ -34,7 +34,7 @@ drivers::CanBus& EmulatedVehicle::busNamed(const std::string& name) {
 
 EmulatedVehicle::EmulatedVehicle(const ConfigNode& root, const Model& model,
                                  drivers::sim::Simulator& sim) {
-  root.expectOnly({"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston"});
+  root.expectOnly({"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston", "camera"});
   // Everything is parsed and checked before a wire opens.
   std::vector<std::pair<std::string, CanTransportConfig>> buses;
   if (const auto node = root.optional("can_buses")) {

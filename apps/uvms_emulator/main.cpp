@@ -11,12 +11,15 @@
 // and scenario are the configuration's `sim` files, as `uvms_mission --sim`
 // uses them, stepped in real time. --ports writes the wires as JSON once
 // they are open; SIGINT/SIGTERM (or --duration) end it, printing each
-// device's traffic counters as JSON. docs/emulator.md.
+// device's traffic counters as JSON. A `camera` section of type rtp_raw in
+// the hardware YAML makes it stream the simulated camera there
+// (drivers/sim/emulators/camera_streamer.hpp, docs/camera.md). docs/emulator.md.
 
 #include <atomic>
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
@@ -24,6 +27,8 @@
 #include "apps/common/periodic_timer.hpp"
 #include "apps/common/steady_clock.hpp"
 #include "apps/uvms_emulator/emulated_vehicle.hpp"
+#include "drivers/camera/camera_source_config.hpp"
+#include "drivers/sim/emulators/camera_streamer.hpp"
 #include "drivers/sim/emulators/fault_schedule.hpp"
 #include "drivers/sim/plant_parameters.hpp"
 #include "drivers/sim/scenario.hpp"
@@ -97,10 +102,25 @@ int run(int argc, char** argv) {
 
   uvms::drivers::sim::Simulator sim(model, plant, scenario);
   uvms::apps::EmulatedVehicle vehicle(hardware, model, sim);
+  std::unique_ptr<uvms::drivers::emulators::CameraStreamer> camera;
+  uvms::drivers::emulators::FaultTargets targets = vehicle.faultTargets();
+  if (const auto section = hardware.optional("camera")) {
+    const auto source = uvms::drivers::loadCameraSourceConfig(*section);
+    const auto* stream = std::get_if<uvms::drivers::RtpRawSource>(&source.driver);
+    if (stream == nullptr) {
+      (*section)["type"].fail("the emulator streams the camera only as type rtp_raw");
+    }
+    const uvms::drivers::CameraModel& view = sim.camera().renderer().camera();
+    camera = std::make_unique<uvms::drivers::emulators::CameraStreamer>(
+        sim.camera(), [&sim] { sim.camera().close(); }, stream->address, stream->port,
+        cv::Size(view.width, view.height), plant.camera_rate);
+    targets["camera"].push_back(camera.get());
+    targets["all"].push_back(camera.get());
+  }
   uvms::drivers::emulators::FaultSchedule faults;
   if (cli.has("--faults")) {
     faults = uvms::drivers::emulators::FaultSchedule(
-        uvms::ConfigNode::loadFile(cli.value("--faults", "")), vehicle.faultTargets());
+        uvms::ConfigNode::loadFile(cli.value("--faults", "")), targets);
   }
   if (cli.has("--ports")) {
     const std::string path = cli.value("--ports", "");
@@ -131,10 +151,20 @@ int run(int argc, char** argv) {
     }
     faults.update(now - t0);
     vehicle.update(now);
+    if (camera) {
+      camera->update(now);
+    }
     vehicle.push();
     sim.step(dt);
   }
   vehicle.writeStats(std::cout);
+  if (camera) {
+    camera->stop();
+    camera->update(sim.clock().now());
+    const auto& s = camera->stats();
+    std::cout << "{\"camera\": {\"sent\": " << s.sent << ", \"suppressed\": " << s.suppressed
+              << ", \"corrupted\": " << s.corrupted << "}}\n";
+  }
   std::cout << "{\"ticks\": " << timer.ticks() << ", \"overruns\": " << timer.overruns()
             << ", \"faults_applied\": " << faults.applied() << "}\n";
   return 0;

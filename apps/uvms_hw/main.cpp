@@ -3,6 +3,7 @@
 //   uvms_hw list [--config FILE] [--timeout S]
 //   uvms_hw jog --joint NAME --value V [--duration S] [--deadman S]
 //   uvms_hw spin --thruster I --setpoint S [--duration S] [--deadman S]
+//   uvms_hw camera [--config FILE] [--camera FILE] [--frames N]
 //
 // JSON on stdout; usage errors on stderr with exit status 2; exit 1 when a
 // device is not ok. While jogging or spinning, every line typed on stdin
@@ -16,6 +17,7 @@
 #include "apps/common/config_paths.hpp"
 #include "apps/common/configuration_args.hpp"
 #include "apps/uvms_hw/bringup.hpp"
+#include "apps/uvms_hw/camera_check.hpp"
 #include "drivers/serial/transport_error.hpp"
 #include "libuvms/config/config_node.hpp"
 #include "libuvms/model/model.hpp"
@@ -23,10 +25,12 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: uvms_hw list|jog|spin [--config FILE] [--urdf FILE] [--model FILE] [--rate HZ]\n"
+    "usage: uvms_hw list|jog|spin|camera [--config FILE] [--urdf FILE] [--model FILE] [--rate HZ]\n"
     "         [--timeout S] [--duration S] [--deadman S]\n"
     "       jog:  --joint NAME --value V  (rad/s, at most half the URDF limit; piston: m)\n"
-    "       spin: --thruster INDEX --setpoint S  (|S| <= 0.2)\n";
+    "       spin: --thruster INDEX --setpoint S  (|S| <= 0.2)\n"
+    "       camera: [--camera CAMERA.yaml] [--frames N]  (grab N frames, default 20, detect "
+    "tags)\n";
 
 /// Jogging at most this fraction of a joint's URDF velocity limit.
 constexpr double kMaxJogFraction = 0.5;
@@ -46,13 +50,15 @@ int run(int argc, char** argv) {
                          {"--value", 1},
                          {"--thruster", 1},
                          {"--setpoint", 1},
+                         {"--camera", 1},
+                         {"--frames", 1},
                          {"--help", 0}});
   if (cli.has("--help")) {
     std::cout << kUsage;
     return 0;
   }
   if (cli.positional().size() != 1) {
-    throw UsageError("expected one command: list, jog or spin");
+    throw UsageError("expected one command: list, jog, spin or camera");
   }
   const std::string command = cli.positional()[0];
   uvms::apps::BringupOptions options;
@@ -71,9 +77,19 @@ int run(int argc, char** argv) {
   options.duration = number("--duration", 2.0, 0.0, 600.0);
   options.deadman = number("--deadman", 0.5, -1.0, 60.0);
 
-  const uvms::Model model = uvms::apps::loadModel(cli, "--model");
   const std::string config_file =
       cli.value("--config", uvms::apps::defaultConfigFile("girona1000_hw.yaml"));
+  if (command == "camera") {
+    const double frames = number("--frames", 20.0, 1.0, 100000.0);
+    if (frames != std::floor(frames)) {
+      throw UsageError("--frames must be an integer");
+    }
+    return uvms::apps::checkCamera(uvms::ConfigNode::loadFile(config_file),
+                                   uvms::ConfigNode::loadFile(cli.value(
+                                       "--camera", uvms::apps::defaultConfigFile("camera.yaml"))),
+                                   static_cast<int>(frames), std::cout);
+  }
+  const uvms::Model model = uvms::apps::loadModel(cli, "--model");
   if (command != "list" && command != "jog" && command != "spin") {
     throw UsageError("unknown command '" + command + "'");
   }

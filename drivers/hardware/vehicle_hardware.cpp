@@ -20,7 +20,10 @@ std::vector<Device*> VehicleHardware::devices() const {
 }
 
 VehicleHardware openVehicleHardware(const ConfigNode& root, const Model& model) {
-  root.expectOnly({"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston", "cp_meter"});
+  // `camera` is the camera driver's (drivers/camera/open_camera.hpp), opened
+  // by the vision worker, not here.
+  root.expectOnly(
+      {"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston", "camera", "cp_meter"});
   // Parse everything before opening anything.
   std::map<std::string, CanTransportConfig> buses;
   if (const auto node = root.optional("can_buses")) {

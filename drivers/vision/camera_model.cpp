@@ -32,7 +32,7 @@ Eigen::Isometry3d loadPose(const ConfigNode& node) {
 }
 
 CameraConfig loadCameraConfig(const ConfigNode& node) {
-  node.expectOnly({"image", "intrinsics", "distortion", "extrinsic", "tag", "capture"});
+  node.expectOnly({"image", "intrinsics", "distortion", "extrinsic", "tag", "source"});
   CameraConfig config;
   CameraModel& model = config.model;
 
@@ -71,16 +71,6 @@ CameraConfig loadCameraConfig(const ConfigNode& node) {
   }
   config.tag_size = tag.getInRange("size", 1e-3, 10.0);
 
-  if (const auto capture = node.optional("capture")) {
-    capture->expectOnly({"source", "latency"});
-    CaptureConfig c;
-    c.source = capture->get<std::string>("source");
-    if (c.source.empty()) {
-      (*capture)["source"].fail("empty capture source");
-    }
-    c.latency = capture->getInRange("latency", 0.0, 10.0, 0.0);
-    config.capture = c;
-  }
   return config;
 }
 

@@ -4,7 +4,6 @@
 // CAMERA.yaml holds (format in README.md, "uvms_localize"). Pixel
 // coordinates follow OpenCV: the centre of the top-left pixel is (0, 0).
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,21 +26,11 @@ struct CameraModel {
   Eigen::Isometry3d body_T_camera = Eigen::Isometry3d::Identity();
 };
 
-/// How to open a live or recorded source with cv::VideoCapture.
-struct CaptureConfig {
-  /// A V4L2 device ("/dev/video0" or an index "0"), a video file, or an image
-  /// sequence as a printf pattern ("frames/img_%04d.png").
-  std::string source;
-  /// [s] exposure-to-delivery delay subtracted from the clock's time at grab.
-  double latency = 0.0;
-};
-
 /// The content of CAMERA.yaml.
 struct CameraConfig {
   CameraModel model;
   std::string tag_family;  ///< "tag36h11" (the only family the stack uses)
   double tag_size = 0.0;   ///< [m] edge of the tag's black border square
-  std::optional<CaptureConfig> capture;
 };
 
 /// Reads CAMERA.yaml; any missing, unknown, malformed or out-of-range key

@@ -37,14 +37,18 @@ def free_udp_port():
 
 def emulated_hardware(tmp_path, sections=None):
     """The repository's emulated hardware YAML with the test's own wires;
-    `sections` keeps only those top-level sections (and the buses they use)."""
+    `sections` keeps only those top-level sections (and the buses they use).
+    Without `sections` the camera is left out: its stream has its own test
+    (test_camera_stream.py), and rendering would only load the machine."""
     text = open(os.path.join(source_dir(), "apps", "config", "girona1000_hw_emulated.yaml")).read()
     text = text.replace("/tmp/uvms_emulator/", str(tmp_path) + "/")
     port = free_udp_port()
     text = text.replace("port: 6789", f"port: {port}")
     import yaml
     data = yaml.safe_load(text)
-    if sections is not None:
+    if sections is None:
+        data.pop("camera", None)
+    else:
         data = {k: v for k, v in data.items() if k in sections or k == "can_buses"}
         used = {v["bus"] for k, v in data.items() if isinstance(v, dict) and "bus" in v}
         data["can_buses"] = {k: v for k, v in data["can_buses"].items() if k in used}

@@ -38,6 +38,7 @@ PACKAGES=(
   libeigen3-dev liburdfdom-dev liburdfdom-headers-dev libconsole-bridge-dev
   libopencv-dev libapriltag-dev libceres-dev libyaml-cpp-dev
   liblcm-dev libglib2.0-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libaravis-dev libusb-1.0-0-dev
 )
 
 # dpkg -x runs no maintainer scripts, so the update-alternatives links that

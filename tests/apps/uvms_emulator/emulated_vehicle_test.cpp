@@ -122,7 +122,7 @@ TEST_F(EmulatedVehicleTest, FilesItCannotServeAreRefusedNamingTheKey) {
                   "}\nthrusters:\n  bus: vehicle\n  node_id: 100\n  status_timeout: 0.3\n"
                   "  escs: [{esc_index: 0}, {esc_index: 1}]\n",
               "the plant has 6 thrusters, the file lists 2 ESCs");
-  expectError("camera: {}\n", "camera");
+  expectError("sonar: {}\n", "sonar");
 }
 
 }  // namespace

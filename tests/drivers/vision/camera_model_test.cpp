@@ -22,7 +22,6 @@ TEST(CameraConfig, RepositoryCameraMatchesTheUrdfAndTheScenario) {
   EXPECT_NEAR(2.0 * std::atan(400.0 / fx), 65.0 * M_PI / 180.0, 1e-9);
   EXPECT_DOUBLE_EQ(config.model.camera_matrix(1, 1), fx);
   EXPECT_EQ(config.tag_family, "tag36h11");
-  EXPECT_FALSE(config.capture.has_value());
 
   const Model& model = testing::girona1000();
   Data data(model);
@@ -44,7 +43,7 @@ constexpr const char* kValid =
     "extrinsic: {position: [0.1, 0.2, 0.3], quaternion: [0.7071067811865476, 0, 0, "
     "0.7071067811865476]}\n"
     "tag: {family: tag36h11, size: 0.2}\n"
-    "capture: {source: /dev/video0, latency: 0.03}\n";
+    "source: {type: opencv, api: v4l2, uri: /dev/video0, rate: 10}\n";
 
 TEST(CameraConfig, ReadsEveryField) {
   const CameraConfig config = loadCameraConfig(ConfigNode::parse(kValid, "CAMERA.yaml"));
@@ -57,9 +56,6 @@ TEST(CameraConfig, ReadsEveryField) {
   EXPECT_TRUE((config.model.body_T_camera.linear() * Eigen::Vector3d::UnitX())
                   .isApprox(Eigen::Vector3d::UnitY(), 1e-12));
   EXPECT_DOUBLE_EQ(config.tag_size, 0.2);
-  ASSERT_TRUE(config.capture.has_value());
-  EXPECT_EQ(config.capture->source, "/dev/video0");
-  EXPECT_DOUBLE_EQ(config.capture->latency, 0.03);
 }
 
 void expectError(const std::string& text, const std::string& where, const std::string& what) {
@@ -90,7 +86,9 @@ TEST(CameraConfig, BadFilesNameTheLineAndKey) {
   expectError(replaced("size: 0.2", "size: -0.2"), "CAMERA.yaml:5:", "tag.size");
   expectError(replaced("fy: 501", "fy: .nan"), "CAMERA.yaml:2:", "intrinsics.fy");
   expectError(replaced("width: 640", "width: 640.5"), "CAMERA.yaml:1:", "whole numbers");
-  expectError(replaced("latency: 0.03", "latncy: 0.03"), "CAMERA.yaml:6:", "latncy");
+  // The source section is drivers/camera's (camera_source_config_test.cpp);
+  // its key is still checked here.
+  expectError(replaced("source:", "sorce:"), "CAMERA.yaml:", "sorce");
   expectError(replaced("intrinsics", "intrinsic"), "CAMERA.yaml:", "intrinsic");
 }
 

@@ -6,3 +6,7 @@ foreach(unit dronecan_esc_emulator cia402_drive_emulator bravo_arm_emulator brav
     device_plants)
   uvms_gtest(${unit}_test SOURCES ${unit}_test.cpp DEPS uvms::emulators)
 endforeach()
+# The emulator's camera stream received by the vehicle's camera driver over
+# 127.0.0.1, the tags detected on what arrived.
+uvms_gtest(camera_streamer_test SOURCES camera_streamer_test.cpp
+  DEPS uvms::emulators uvms::camera uvms::sim)

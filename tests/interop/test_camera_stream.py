@@ -1,0 +1,54 @@
+"""The emulator's camera stream read by GStreamer's own tools, nobody's code
+here: gst-launch-1.0 receives uvms_emulator's raw RTP video (RFC 4175) on
+127.0.0.1 with udpsrc and rtpvrawdepay (which checks every packet's line,
+offset and length headers) and writes the frames as GRAY8 to a file. The
+frames must have the camera's size (apps/config/camera.yaml, 800 x 600),
+arrive at its 10 Hz, and show the structure (not a blank image)."""
+import shutil
+import subprocess
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from test_uvms_emulator import Emulator, emulated_hardware, free_udp_port
+
+WIDTH, HEIGHT, RATE = 800, 600, 10.0
+LISTEN = 4.0  # [s]
+
+
+def receiver(port, out):
+    caps = ("application/x-rtp,media=(string)video,clock-rate=(int)90000,"
+            "encoding-name=(string)RAW,sampling=(string)BGR,depth=(string)8,"
+            f"width=(string){WIDTH},height=(string){HEIGHT}")
+    return ["gst-launch-1.0", "-q", "udpsrc", "address=127.0.0.1", f"port={port}",
+            "buffer-size=8000000", f"caps={caps}", "!", "rtpvrawdepay", "!", "videoconvert",
+            "!", "video/x-raw,format=GRAY8", "!", "filesink", f"location={out}"]
+
+
+@pytest.mark.skipif(shutil.which("gst-launch-1.0") is None, reason="gstreamer1.0-tools missing")
+def test_gst_launch_reads_the_emulated_camera(request, tmp_path):
+    path, data, _ = emulated_hardware(tmp_path, sections=("camera",))
+    port = free_udp_port()
+    data["camera"]["port"] = port
+    with open(path, "w") as f:
+        yaml.safe_dump(data, f)
+    emulator = Emulator(request, tmp_path, path)
+    out = tmp_path / "frames.gray"
+    try:
+        gst = subprocess.Popen(receiver(port, out), stderr=subprocess.PIPE, text=True)
+        time.sleep(LISTEN)
+        gst.send_signal(2)  # SIGINT: gst-launch stops and flushes the file
+        _, err = gst.communicate(timeout=10)
+    finally:
+        stats = emulator.close()
+    assert '"camera"' in stats, stats
+    raw = out.read_bytes()
+    assert len(raw) % (WIDTH * HEIGHT) == 0, f"{len(raw)} bytes is no whole number of frames: {err}"
+    frames = np.frombuffer(raw, dtype=np.uint8).reshape(-1, HEIGHT, WIDTH)
+    # 4 s at 10 Hz, less what the pipeline needs to start (under 1 s).
+    assert 0.75 * LISTEN * RATE <= len(frames) <= LISTEN * RATE + 2, len(frames)
+    # The simulated scene: water, the structure's paint, the tags' black and white.
+    last = frames[-1]
+    assert last.std() > 5.0, last.std()
