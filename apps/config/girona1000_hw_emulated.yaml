@@ -15,9 +15,11 @@
 # raw RTP video on UDP to 127.0.0.1:5600 (docs/camera.md, "The emulated
 # stream"); the vehicle reads it with the OpenCV driver instead of its GigE
 # camera (camera.yaml's `source`, which this section replaces). latency:
-# the measured delay from the exposure to the arrival of the frame
-# (render, send and receive; docs/camera.md).
-camera: {type: rtp_raw, address: 127.0.0.1, port: 5600, rate: 10.0, latency: 0.03}
+# from the exposure to the frame's arrival, measured (docs/camera.md): the
+# render, 85 ms of CPU (bench_camera_stream), and the transport, 5 ms on
+# average (camera_streamer_test); on a loaded machine the render also waits
+# for a core, and the stamps come out late by that wait.
+camera: {type: rtp_raw, address: 127.0.0.1, port: 5600, rate: 10.0, latency: 0.09}
 
 can_buses:
   vehicle: {type: slcan, device: /tmp/uvms_emulator/vehicle_can, baud: 115200, bitrate: 1000000}

@@ -79,11 +79,10 @@ class CuedCamera final : public CameraDevice {
 class CameraStreamerTest : public ::testing::Test {
  protected:
   CameraStreamerTest() {
-    MarkerRenderer renderer(scene_.camera, scene_.structure, scene_.options);
     references_.resize(kExposures);
     corrupted_.resize(kExposures);
     for (int k = 0; k < kExposures; ++k) {
-      renderer.render(testing::CameraStreamScene::pose(k), references_[k]);
+      renderer_.render(testing::CameraStreamScene::pose(k), references_[k]);
       references_[k].copyTo(corrupted_[k]);
       corruptFrame(corrupted_[k]);
     }
@@ -139,6 +138,7 @@ class CameraStreamerTest : public ::testing::Test {
   }
 
   testing::CameraStreamScene scene_;
+  MarkerRenderer renderer_{scene_.camera, scene_.structure, scene_.options};
   std::vector<cv::Mat> references_;
   std::vector<cv::Mat> corrupted_;
   CuedCamera camera_{references_};
@@ -156,7 +156,10 @@ TEST_F(CameraStreamerTest, TheDriverReceivesTheRenderedFramesLosslessAtTheCamera
   std::vector<double> arrivals;
   std::vector<std::size_t> indices;
   int last = -1;
-  double worst_corner_shift = 0.0;
+  double worst_corner_shift = 0.0;  // [px] received vs rendered frame's detection
+  double worst_corner_error = 0.0;  // [px] received frame's detection vs the true corners
+  double corner_error_sum = 0.0;
+  int corners = 0;
   int detected_frames = 0;
   CameraFrame frame;
   while (last < kExposures - 1) {
@@ -179,11 +182,21 @@ TEST_F(CameraStreamerTest, TheDriverReceivesTheRenderedFramesLosslessAtTheCamera
     EXPECT_EQ(sent.size(), 4u) << "frame " << k;
     const std::vector<TagDetection> received = detector.detect(frame.image);
     EXPECT_EQ(received.size(), sent.size());
+    std::map<int, MarkerProjection> truth;
+    for (const MarkerProjection& m :
+         renderer_.visibleMarkers(testing::CameraStreamScene::pose(k))) {
+      truth[m.id] = m;
+    }
     for (const TagDetection& d : received) {
       ASSERT_EQ(sent.count(d.id), 1u) << "tag " << d.id;
+      ASSERT_EQ(truth.count(d.id), 1u) << "tag " << d.id;
       for (std::size_t c = 0; c < 4; ++c) {
         worst_corner_shift =
             std::max(worst_corner_shift, (d.corners[c] - sent[d.id].corners[c]).norm());
+        const double error = (d.corners[c] - truth[d.id].corners[c]).norm();
+        worst_corner_error = std::max(worst_corner_error, error);
+        corner_error_sum += error;
+        ++corners;
       }
     }
     ++detected_frames;
@@ -195,6 +208,9 @@ TEST_F(CameraStreamerTest, TheDriverReceivesTheRenderedFramesLosslessAtTheCamera
   // Lossless: the corners are where the rendered frame has them.
   EXPECT_GE(detected_frames, 5);
   EXPECT_EQ(worst_corner_shift, 0.0);
+  // And so where the camera model projects them, within the detector's
+  // accuracy on rendered tags (tag_detector_test: each corner < 1 px).
+  EXPECT_LT(worst_corner_error, 1.0);
   // The rate: every frame from the first the receiver got (its pipeline
   // takes up to a second to start), at a mean period within 5 % of 0.1 s.
   ASSERT_GE(arrivals.size(), 15u);
@@ -217,8 +233,10 @@ TEST_F(CameraStreamerTest, TheDriverReceivesTheRenderedFramesLosslessAtTheCamera
   EXPECT_LT(latency_max, 1.0 / kRate);
   std::cout << "frames " << arrivals.size() << " from frame " << indices.front() << ", mean period "
             << mean_period << " s, late " << driver_->statistics().late_frames
-            << ", transport latency mean " << latency_sum / static_cast<double>(arrivals.size())
-            << " s, max " << latency_max << " s\n";
+            << ", corner error vs truth mean " << corner_error_sum / corners << " px, max "
+            << worst_corner_error << " px, transport latency mean "
+            << latency_sum / static_cast<double>(arrivals.size()) << " s, max " << latency_max
+            << " s\n";
 }
 
 TEST_F(CameraStreamerTest, CorruptAndSilentFaultsReachTheDriver) {
