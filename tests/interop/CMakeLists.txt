@@ -45,9 +45,10 @@ uvms_pytest(interop_cia402_canopen FILE test_cia402_canopen.py
 # dronecan packages and bplsdk, and uvms_hw list against the whole emulated vehicle.
 uvms_pytest(interop_uvms_emulator FILE test_uvms_emulator.py
   ARGS --uvms-emulator $<TARGET_FILE:uvms_emulator> --uvms-hw $<TARGET_FILE:uvms_hw>)
-# The emulator's camera stream (raw RTP video on UDP) read by gst-launch-1.0.
+# The emulator's camera stream (raw RTP video on UDP) read by gst-launch-1.0,
+# and uvms_hw camera detecting the scenario's tags on it.
 uvms_pytest(interop_camera_stream_gstreamer FILE test_camera_stream.py
-  ARGS --uvms-emulator $<TARGET_FILE:uvms_emulator>)
+  ARGS --uvms-emulator $<TARGET_FILE:uvms_emulator> --uvms-hw $<TARGET_FILE:uvms_hw>)
 
 # Task priority (issue 3): uvms_tp against numpy on Pinocchio's kinematics.
 uvms_pytest(interop_uvms_tp_vs_numpy FILE test_uvms_tp_numpy.py)

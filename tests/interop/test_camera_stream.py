@@ -8,7 +8,11 @@ sensor noise. How fast they come depends on the machine: the emulator
 renders every frame (60-85 ms of CPU at the default 4 x 4 supersampling,
 docs/benchmarks.md), and on this shared two-core build machine its worker
 gets about half a core: 4-5 frames per second were measured. The lower
-bound (2 Hz) only says that the stream flows."""
+bound (2 Hz) only says that the stream flows.
+
+Then our own bring-up check on the same stream: `uvms_hw camera` through
+the vehicle's OpenCV driver, detecting the scenario's tags."""
+import json
 import shutil
 import subprocess
 import time
@@ -58,3 +62,27 @@ def test_gst_launch_reads_the_emulated_camera(request, tmp_path):
     assert last.std() > 5.0, last.std()
     # Two frames are two renders: the sensor noise differs.
     assert np.any(frames[-1] != frames[-2])
+
+
+def test_uvms_hw_camera_detects_the_scenario_tags_on_the_emulated_stream(request, tmp_path):
+    """The vehicle's bring-up check (docs/deployment.md, "Camera bring-up")
+    end to end: `uvms_hw camera` opens the OpenCV driver the hardware YAML
+    names on the emulator's stream and detects the default scenario's three
+    tags (ids 91, 122, 176, apps/config/sim/default_scenario.yaml)."""
+    path, data, _ = emulated_hardware(tmp_path, sections=("camera",))
+    data["camera"]["port"] = free_udp_port()
+    with open(path, "w") as f:
+        yaml.safe_dump(data, f)
+    emulator = Emulator(request, tmp_path, path)
+    try:
+        run = subprocess.run([request.config.getoption("--uvms-hw"), "camera", "--config", path,
+                              "--frames", "10"], capture_output=True, text=True, timeout=60)
+    finally:
+        emulator.close()
+    assert run.returncode == 0, run.stderr
+    report = json.loads(run.stdout)["camera"]
+    assert (report["width"], report["height"], report["frames"]) == (WIDTH, HEIGHT, 10)
+    assert report["failed_grabs"] == 0 and report["failure"] == ""
+    assert 0.0 < report["mean_period"] < 1.0, report
+    seen = {tag["id"] for tag in report["tags"] if tag["frames"] >= 8}
+    assert seen == {91, 122, 176}, report["tags"]

@@ -14,7 +14,7 @@ constexpr int kCorruptBand = 16;  // [rows]
 
 }  // namespace
 
-void corruptFrame(cv::Mat& image) noexcept {
+void corruptFrame(cv::Mat& image) {
   for (int row = kCorruptBand; row < image.rows; row += 2 * kCorruptBand) {
     cv::Mat band = image.rowRange(row, std::min(row + kCorruptBand, image.rows));
     cv::bitwise_not(band, band);

@@ -30,7 +30,7 @@ namespace uvms::drivers::emulators {
 
 /// Corrupts `image` as the `corrupt` fault sends it: rows [32 k + 16,
 /// 32 k + 32) inverted. Allocation-free.
-void corruptFrame(cv::Mat& image) noexcept;
+void corruptFrame(cv::Mat& image);
 
 /// The emulated camera: an EmulatedDevice named "camera" whose frames
 /// leave on a worker thread.
