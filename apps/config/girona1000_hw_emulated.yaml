@@ -12,6 +12,16 @@
 # F/T sensor and the drives at the vehicle's 0.1 s. The vehicle's own
 # timeouts stay in girona1000_hw.yaml.
 
+# The forward camera: the emulator streams what the simulated camera sees as
+# raw RTP video on UDP to 127.0.0.1:5600 (docs/camera.md, "The emulated
+# stream"); the vehicle reads it with the OpenCV driver instead of its GigE
+# camera (camera.yaml's `source`, which this section replaces). latency:
+# from the exposure to the frame's arrival, measured (docs/camera.md): the
+# render, 85 ms of CPU (bench_camera_stream), and the transport, 5 ms on
+# average (camera_streamer_test); on a loaded machine the render also waits
+# for a core, and the stamps come out late by that wait.
+camera: {type: rtp_raw, address: 127.0.0.1, port: 5600, rate: 10.0, latency: 0.09}
+
 can_buses:
   vehicle: {type: slcan, device: /tmp/uvms_emulator/vehicle_can, baud: 115200, bitrate: 1000000}
   arm: {type: slcan, device: /tmp/uvms_emulator/arm_can, baud: 115200, bitrate: 1000000}

@@ -82,7 +82,7 @@ EmulatedVehicle::EmulatedVehicle(const ConfigNode& root, const Model& model,
                                  drivers::sim::Simulator& sim,
                                  const ConfigNode& navigation_sensors) {
   root.expectOnly({"can_buses", "bravo", "thrusters", "eca_arm", "eca_piston", "cp_meter",
-                   "navigation_sensors"});
+                   "navigation_sensors", "camera"});
   // Everything is parsed and checked before a wire opens.
   std::vector<std::pair<std::string, CanTransportConfig>> buses;
   if (const auto node = root.optional("can_buses")) {

@@ -1,9 +1,9 @@
 // uvms_emulator: the simulator's plant served on the vehicle's wire
-// protocols, so that the real drivers (uvms_hw, later uvms_mission
-// --hardware) can run against it on a machine without the vehicle.
+// protocols, so that the real drivers (uvms_hw, uvms_mission --hardware)
+// can run against it on a machine without the vehicle (tools/run_hil.sh).
 //
 //   uvms_emulator [--hardware FILE] [--config FILE] [--plant FILE] [--scenario FILE]
-//                 [--faults FILE] [--ports FILE] [--duration S] [--rate HZ]
+//                 [--faults FILE] [--ports FILE] [--truth FILE] [--duration S] [--rate HZ]
 //
 // --hardware is the hardware YAML the drivers will open (default
 // girona1000_hw_emulated.yaml): its slcan buses, CP meter and the navigation
@@ -13,12 +13,18 @@
 // and scenario are the configuration's `sim` files, as `uvms_mission --sim`
 // uses them, stepped in real time. --ports writes the wires as JSON once
 // they are open; SIGINT/SIGTERM (or --duration) end it, printing each
-// device's traffic counters as JSON. docs/emulator.md.
+// device's traffic counters as JSON, and --truth the world's final state.
+// A `camera` section of type rtp_raw in
+// the hardware YAML makes it stream the simulated camera there
+// (drivers/sim/emulators/camera_streamer.hpp, docs/camera.md). docs/emulator.md.
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "apps/common/app_main.hpp"
 #include "apps/common/cli.hpp"
@@ -26,6 +32,9 @@
 #include "apps/common/periodic_timer.hpp"
 #include "apps/common/steady_clock.hpp"
 #include "apps/uvms_emulator/emulated_vehicle.hpp"
+#include "apps/uvms_emulator/world_truth.hpp"
+#include "drivers/camera/camera_source_config.hpp"
+#include "drivers/sim/emulators/camera_streamer.hpp"
 #include "drivers/sim/emulators/fault_schedule.hpp"
 #include "drivers/sim/plant_parameters.hpp"
 #include "drivers/sim/scenario.hpp"
@@ -35,7 +44,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: uvms_emulator [--hardware FILE] [--config FILE] [--plant FILE] [--scenario FILE]\n"
-    "                     [--faults FILE] [--ports FILE] [--duration S] [--rate HZ]\n"
+    "                     [--faults FILE] [--ports FILE] [--truth FILE] [--duration S]\n"
+    "                     [--rate HZ]\n"
     "  --hardware FILE  hardware YAML to serve (default: girona1000_hw_emulated.yaml)\n"
     "  --config FILE    vehicle configuration naming the URDF, model and sim files\n"
     "                   (default: girona1000.yaml)\n"
@@ -43,6 +53,9 @@ constexpr const char* kUsage =
     "  --scenario FILE  scenario (default: the configuration's sim.scenario)\n"
     "  --faults FILE    fault schedule (docs/emulator.md)\n"
     "  --ports FILE     write the wires (pty paths, links, Bravo address) as JSON\n"
+    "  --truth FILE     at the end, write the world's truth as JSON: where the vehicle\n"
+    "                   ended, the magnet, the arms, every magnet event (the judge of\n"
+    "                   a vehicle-mode run: docs/emulator.md, \"Truth\")\n"
     "  --duration S     stop after S seconds (default: run until SIGINT or SIGTERM)\n"
     "  --rate HZ        plant and device tick rate (default 100)\n";
 
@@ -62,6 +75,7 @@ int run(int argc, char** argv) {
                          {"--scenario", 1},
                          {"--faults", 1},
                          {"--ports", 1},
+                         {"--truth", 1},
                          {"--duration", 1},
                          {"--rate", 1},
                          {"--help", 0}});
@@ -100,10 +114,25 @@ int run(int argc, char** argv) {
   uvms::drivers::sim::Simulator sim(model, plant, scenario);
   const uvms::ConfigNode navigation = uvms::ConfigNode::loadFile(files["navigation"].asPath());
   uvms::apps::EmulatedVehicle vehicle(hardware, model, sim, navigation["sensors"]);
+  std::unique_ptr<uvms::drivers::emulators::CameraStreamer> camera;
+  uvms::drivers::emulators::FaultTargets targets = vehicle.faultTargets();
+  if (const auto section = hardware.optional("camera")) {
+    const auto source = uvms::drivers::loadCameraSourceConfig(*section);
+    const auto* stream = std::get_if<uvms::drivers::RtpRawSource>(&source.driver);
+    if (stream == nullptr) {
+      (*section)["type"].fail("the emulator streams the camera only as type rtp_raw");
+    }
+    const uvms::drivers::CameraModel& view = sim.camera().renderer().camera();
+    camera = std::make_unique<uvms::drivers::emulators::CameraStreamer>(
+        sim.camera(), [&sim] { sim.camera().close(); }, stream->address, stream->port,
+        cv::Size(view.width, view.height), plant.camera_rate);
+    targets["camera"].push_back(camera.get());
+    targets["all"].push_back(camera.get());
+  }
   uvms::drivers::emulators::FaultSchedule faults;
   if (cli.has("--faults")) {
     faults = uvms::drivers::emulators::FaultSchedule(
-        uvms::ConfigNode::loadFile(cli.value("--faults", "")), vehicle.faultTargets());
+        uvms::ConfigNode::loadFile(cli.value("--faults", "")), targets);
   }
   if (cli.has("--ports")) {
     const std::string path = cli.value("--ports", "");
@@ -126,20 +155,56 @@ int run(int argc, char** argv) {
   uvms::apps::SteadyClock clock;
   uvms::apps::ClockNanosleepSleeper sleeper(clock);
   uvms::apps::PeriodicTimer timer(clock, sleeper, dt);
+  // The world keeps the wall clock's pace: after an overrun (this process
+  // stalled), the plant is stepped through every period that passed, so
+  // that the devices' samples stay true to real time. Skipping them, as the
+  // vehicle's control loop does, would slow the world down: its sensors
+  // would then report speeds the vehicle's clock does not see, and its
+  // navigation would run ahead of the truth (5 % of slowdown is 10 cm over
+  // the approach).
+  long steps = 0;
+  long catch_up_steps = 0;
+  double origin = -1.0;
   while (!g_stop && (duration <= 0.0 || sim.clock().now() - t0 < duration)) {
-    timer.waitNextTick();
-    const double now = sim.clock().now();
-    for (uvms::drivers::Device* device : sim.devices()) {
-      device->update(now);
+    const double release = timer.waitNextTick();
+    if (origin < 0.0) {
+      origin = release;
     }
-    faults.update(now - t0);
-    vehicle.update(now);
-    vehicle.push();
-    sim.step(dt);
+    const long due = std::lround((release - origin) / dt) + 1;
+    catch_up_steps += std::max(0L, due - steps - 1);
+    for (; steps < due && !g_stop; ++steps) {
+      const double now = sim.clock().now();
+      for (uvms::drivers::Device* device : sim.devices()) {
+        device->update(now);
+      }
+      faults.update(now - t0);
+      vehicle.update(now);
+      if (camera) {
+        camera->update(now);
+      }
+      vehicle.push();
+      sim.step(dt);
+    }
   }
   vehicle.writeStats(std::cout);
+  if (camera) {
+    camera->stop();
+    camera->update(sim.clock().now());
+    const auto& s = camera->stats();
+    std::cout << "{\"camera\": {\"sent\": " << s.sent << ", \"suppressed\": " << s.suppressed
+              << ", \"corrupted\": " << s.corrupted << "}}\n";
+  }
   std::cout << "{\"ticks\": " << timer.ticks() << ", \"overruns\": " << timer.overruns()
+            << ", \"steps\": " << steps << ", \"catch_up_steps\": " << catch_up_steps
             << ", \"faults_applied\": " << faults.applied() << "}\n";
+  if (cli.has("--truth")) {
+    const std::string path = cli.value("--truth", "");
+    std::ofstream out(path);
+    uvms::apps::writeWorldTruth(sim, out);
+    if (!out) {
+      throw std::runtime_error("--truth: cannot write '" + path + "'");
+    }
+  }
   return 0;
 }
 

@@ -53,6 +53,7 @@ void LinkMonitor::afterControlTick(double now) {
 
 void LinkMonitor::fill(std::size_t i, LinkRecord& record) const {
   const Link& link = links_.at(i);
+  record.name = link.source.name;
   record.feedback_updates = link.updates;
   record.max_gap = link.max_gap;
   long gaps = 0;

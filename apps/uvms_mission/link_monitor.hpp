@@ -37,7 +37,8 @@ class LinkMonitor final : public mission::LoopObserver {
   void afterControlTick(double now) override;
   void afterTreeTick(double) override {}
 
-  /// The statistics of link `i` (in the constructor's order) into `record`.
+  /// The name and feedback statistics of link `i` (in the constructor's
+  /// order) into `record`.
   void fill(std::size_t i, LinkRecord& record) const;
   std::size_t size() const noexcept { return links_.size(); }
 

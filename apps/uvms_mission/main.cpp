@@ -24,6 +24,7 @@
 #include "apps/telemetry/bt_telemetry_observer.hpp"
 #include "apps/telemetry/telemetry_config.hpp"
 #include "apps/telemetry/telemetry_publisher.hpp"
+#include "apps/uvms_mission/hardware_world.hpp"
 #include "apps/uvms_mission/mission_monitor.hpp"
 #include "apps/uvms_mission/mission_recorder.hpp"
 #include "apps/uvms_mission/mission_summary.hpp"
@@ -284,7 +285,8 @@ int run(int argc, char** argv) {
   }
   std::unique_ptr<uvms::apps::MissionWorld> world;
   if (hardware) {
-    throw uvms::apps::UsageError("--hardware: the camera and navigation wiring are not merged yet");
+    world = std::make_unique<uvms::apps::HardwareWorld>(*hardware, runtime_config, localizer_config,
+                                                        wall, *timer);
   } else {
     world = std::make_unique<uvms::apps::SimWorld>(runtime_config, localizer_config, *plant_model,
                                                    *plant, *scenario, options.record_nav_path,

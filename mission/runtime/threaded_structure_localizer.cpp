@@ -22,11 +22,12 @@ ThreadedStructureLocalizer::ThreadedStructureLocalizer(const LocalizerConfig& co
     : camera_(camera),
       clock_(clock),
       limits_(limits),
+      deadline_(config.collection.max_duration + limits.answer_grace),
       poses_(limits.pose_queue),
       localizer_(config, [this](drivers::CameraFrame& frame) { return handOver(frame); }) {
-  if (!(limits.pose_wait >= 0.0) || !(limits.idle_period > 0.0)) {
+  if (!(limits.pose_wait >= 0.0) || !(limits.idle_period > 0.0) || !(limits.answer_grace > 0.0)) {
     throw std::invalid_argument(
-        "ThreadedStructureLocalizer: pose_wait must be >= 0 and idle_period > 0");
+        "ThreadedStructureLocalizer: pose_wait must be >= 0, idle_period and answer_grace > 0");
   }
   worker_ = std::thread([this] { run(); });
 }
@@ -61,6 +62,7 @@ void ThreadedStructureLocalizer::start(double now) {
     mailbox_.reset();
   }
   wake_.notify_all();
+  start_time_ = now;
   progress_ = Progress::kRunning;
   fix_ = StructureFix{};
   frames_processed_ = 0;
@@ -69,7 +71,7 @@ void ThreadedStructureLocalizer::start(double now) {
   fit_ = CylinderFit{};
 }
 
-Progress ThreadedStructureLocalizer::poll(double /*now*/, StructureFix& fix) {
+Progress ThreadedStructureLocalizer::poll(double now, StructureFix& fix) {
   if (requested_ == 0) {
     fix = StructureFix{};
     fix.failure = "localization was not started";
@@ -90,6 +92,17 @@ Progress ThreadedStructureLocalizer::poll(double /*now*/, StructureFix& fix) {
     markers_ = std::move(result.markers);
     fits_attempted_ = result.fits_attempted;
     fit_ = std::move(result.fit);
+  }
+  // The worker decides at its frames; with no frame (a camera that went
+  // silent blocks the worker in its grab) it cannot, and the tree must not
+  // wait forever: past the collection's limit and the grace, it fails here.
+  if (progress_ == Progress::kRunning && now - start_time_ > deadline_) {
+    progress_ = Progress::kFailed;
+    fix_ = StructureFix{};
+    fix_.failure = "no answer from the vision worker " + std::to_string(now - start_time_) +
+                   " s after the start (" + std::to_string(frames_processed_) +
+                   " frames processed, " + std::to_string(failed_grabs_.load()) +
+                   " failed grabs): the camera is silent or too slow";
   }
   if (progress_ != Progress::kRunning) {
     fix = fix_;

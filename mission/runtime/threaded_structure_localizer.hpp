@@ -47,6 +47,10 @@ struct VisionWorkerLimits {
   /// [s] How often an idle worker drains the poses (the pose history must
   /// hold the recent past when a localization starts).
   double idle_period = 0.02;
+  /// [s] How long past the collection's max_duration poll() waits for the
+  /// worker's verdict before failing the localization itself (a silent
+  /// camera blocks the worker in its grab, so it cannot decide).
+  double answer_grace = 2.0;
 };
 
 /// StructureLocalizer and LocalizerObservations over a camera, on a worker thread.
@@ -59,7 +63,9 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
   /// configuration.
   ThreadedStructureLocalizer(const LocalizerConfig& config, drivers::CameraDevice& camera,
                              const Clock& clock, const VisionWorkerLimits& limits = {});
-  /// Stops the worker and waits for it (at most one grab).
+  /// Stops the worker and waits for it: for at most one grab, so for ever
+  /// if the camera's grab never returns (docs/camera.md: OpenCV's
+  /// GStreamer capture has no timeout).
   ~ThreadedStructureLocalizer() override;
   ThreadedStructureLocalizer(const ThreadedStructureLocalizer&) = delete;
   ThreadedStructureLocalizer& operator=(const ThreadedStructureLocalizer&) = delete;
@@ -70,7 +76,8 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
                                 const Eigen::Isometry3d& world_T_body) noexcept override;
   void start(double now) override;
   /// The worker's latest progress for the latest start(): kRunning until
-  /// the worker has answered. Never waits for the worker.
+  /// the worker has answered, kFailed when it has not within the
+  /// collection's max_duration plus answer_grace. Never waits for the worker.
   Progress poll(double now, StructureFix& fix) override;
 
   // LocalizerObservations (the copies taken by poll())
@@ -116,6 +123,7 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
   drivers::CameraDevice& camera_;
   const Clock& clock_;
   VisionWorkerLimits limits_;
+  double deadline_;  // [s] after start(): max_duration + answer_grace
   BoundedQueue<StampedPose> poses_;
   // Worker-only state.
   CameraStructureLocalizer localizer_;
@@ -133,6 +141,7 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
 
   // Control-thread state.
   std::uint64_t requested_ = 0;
+  double start_time_ = 0.0;
   Progress progress_ = Progress::kFailed;
   StructureFix fix_;
   std::uint64_t frames_processed_ = 0;

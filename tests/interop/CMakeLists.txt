@@ -55,6 +55,10 @@ if(TEST interop_uvms_emulator)
     "UVMS_NAV_WIRE_TOOL=$<TARGET_FILE:nav_wire_tool>"
     "UVMS_CP_METER_TOOL=$<TARGET_FILE:cp_meter_tool>")
 endif()
+# The emulator's camera stream (raw RTP video on UDP) read by gst-launch-1.0,
+# and uvms_hw camera detecting the scenario's tags on it.
+uvms_pytest(interop_camera_stream_gstreamer FILE test_camera_stream.py
+  ARGS --uvms-emulator $<TARGET_FILE:uvms_emulator> --uvms-hw $<TARGET_FILE:uvms_hw>)
 
 # Task priority (issue 3): uvms_tp against numpy on Pinocchio's kinematics.
 uvms_pytest(interop_uvms_tp_vs_numpy FILE test_uvms_tp_numpy.py)

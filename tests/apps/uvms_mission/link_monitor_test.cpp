@@ -44,6 +44,8 @@ TEST(LinkMonitor, CountsGapsBeyondTwiceTheMedianAsLate) {
   LinkRecord fast, slow;
   monitor.fill(0, fast);
   monitor.fill(1, slow);
+  EXPECT_EQ(fast.name, "fast");
+  EXPECT_EQ(slow.name, "slow");
   EXPECT_EQ(fast.feedback_updates, 1000 - 2 - 4);
   EXPECT_NEAR(fast.median_gap, 0.01, 1e-9);
   EXPECT_EQ(fast.late, 2);  // the 30 and 50 ms gaps

@@ -198,6 +198,12 @@ TEST(ThreadedStructureLocalizer, ControlThreadCallsNeverWaitForABlockedGrab) {
   EXPECT_EQ(accepted, 8);
   EXPECT_EQ(localizer.droppedPoses(), 12u);
   EXPECT_EQ(localizer.poll(1.1, fix), Progress::kRunning);
+  // A camera that stays silent: past the collection's limit and the grace,
+  // the localization fails on the control thread, naming the worker.
+  const double limit = 1.0 + w.localizer.collection.max_duration + 2.0;
+  EXPECT_EQ(localizer.poll(limit - 0.01, fix), Progress::kRunning);
+  EXPECT_EQ(localizer.poll(limit + 0.01, fix), Progress::kFailed);
+  EXPECT_NE(fix.failure.find("no answer from the vision worker"), std::string::npos) << fix.failure;
   camera.release();
 }
 
@@ -207,6 +213,8 @@ TEST(ThreadedStructureLocalizer, RejectsBadLimits) {
   EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, clock, {7, 0.05, 0.02}),
                std::invalid_argument);
   EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, clock, {8, -1.0, 0.02}),
+               std::invalid_argument);
+  EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, clock, {8, 0.05, 0.02, 0.0}),
                std::invalid_argument);
 }
 
