@@ -33,7 +33,7 @@ tag: {family: tag36h11, size: 0.15}
 # "prosilica" (Allied Vision's GigE line), the URDF's second camera
 # "flir_spinnaker" (FLIR's GenICam SDK), both read through Aravis. Its id
 # is not public: the first camera found is opened (put the Aravis id,
-# "vendor-serial", or its IP address in camera_id when there are several).
+# as arv-tool-0.8 lists it, or its IP address in camera_id when there are several).
 # rate: the scenario's 10 Hz. latency ESTIMATE: the camera's time stamp is
 # latched at the frame's start and the clock mapping keeps the fastest
 # frame's delay, so what is left is half an exposure (4 ms for 8 ms), the

@@ -17,6 +17,7 @@
 // are lost or misread); fault does nothing (a camera has no fault report).
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <thread>

@@ -239,16 +239,18 @@ TEST_F(CameraStreamerTest, TheDriverReceivesTheRenderedFramesLosslessAtTheCamera
             << " s\n";
 }
 
-TEST_F(CameraStreamerTest, CorruptAndSilentFaultsReachTheDriver) {
-  // Exposures 10-12 corrupt, 16-21 silent: the schedule's changes, applied
-  // by the device update before the exposure.
+TEST_F(CameraStreamerTest, CorruptSilentAndLateFaultsReachTheDriver) {
+  // Exposures 10-12 corrupt, 16-21 silent, 24-25 late by 0.3 s: the
+  // schedule's changes, applied by the device update before the exposure.
   start([this](int k) {
     setFault(streamer_->faults(), FaultKind::kCorrupt, k >= 10 && k < 13);
     setFault(streamer_->faults(), FaultKind::kSilent, k >= 16 && k < 22);
+    setFault(streamer_->faults(), FaultKind::kLate, k >= 24 && k < 26, 0.3);
     streamer_->update(k / kRate);
   });
   std::vector<int> plain;
   std::vector<int> damaged;
+  std::vector<double> arrivals;
   CameraFrame frame;
   while (plain.empty() || plain.back() != kExposures - 1) {
     ASSERT_TRUE(driver_->grab(frame)) << driver_->failure();
@@ -256,10 +258,22 @@ TEST_F(CameraStreamerTest, CorruptAndSilentFaultsReachTheDriver) {
     const int c = k >= 0 ? -1 : matching(frame.image, corrupted_);
     ASSERT_TRUE(k >= 0 || c >= 0) << "a frame that was neither sent nor corrupted";
     (k >= 0 ? plain : damaged).push_back(k >= 0 ? k : c);
+    if (k >= 0) {
+      arrivals.push_back(frame.stamp);
+    }
   }
   done_ = true;
   exposer_.join();
   streamer_->update(0.0);
+
+  // Late: a frame cued while the fault held arrived 0.3 s after its cue.
+  double latest = 0.0;
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    if (plain[i] >= 24 && plain[i] < 26) {
+      latest = std::max(latest, arrivals[i] - cued_at_[static_cast<std::size_t>(plain[i])]);
+    }
+  }
+  EXPECT_GE(latest, 0.3);
 
   // The worker samples the faults when it sends a frame, up to a frame
   // period after its exposure's tick: the first and last frame of each
@@ -272,8 +286,9 @@ TEST_F(CameraStreamerTest, CorruptAndSilentFaultsReachTheDriver) {
     EXPECT_NE(k, 11) << "frame 11 sent clean while corrupt";
     EXPECT_FALSE(k >= 16 && k < 21) << "frame " << k << " sent while silent";
   }
-  // The silence: six frame slots without a frame, seen by the driver.
-  EXPECT_GE(driver_->statistics().late_frames, 1u);
+  // The silence (six frame slots without a frame) and the delay, seen by
+  // the driver.
+  EXPECT_GE(driver_->statistics().late_frames, 2u);
   EXPECT_GE(driver_->statistics().dropped_frames, 5u);
   EXPECT_GE(streamer_->stats().suppressed, 5u);
   EXPECT_GE(streamer_->stats().corrupted, damaged.size());
