@@ -14,9 +14,11 @@
 // it, so frames are skipped when the delay exceeds the period); corrupt
 // sends the frame with every other band of 16 rows inverted (RTP raw video
 // has no check a receiver could reject it by: the tags under those bands
-// are lost or misread); fault does nothing (a camera has no fault report).
+// are lost or misread); `fault` is refused by the schedule (a camera has no
+// fault report).
 
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <thread>
@@ -49,6 +51,8 @@ class CameraStreamer final : public EmulatedDevice {
   CameraStreamer& operator=(const CameraStreamer&) = delete;
 
   const char* name() const noexcept override { return "camera"; }
+  /// A camera stream has no fault report: the schedule refuses `fault`.
+  bool reportsFaults() const noexcept override { return false; }
   /// Hands the schedule's faults to the worker and takes its counters into
   /// stats(). No lock, no allocation.
   void update(double now) noexcept override;
