@@ -33,12 +33,17 @@ std::size_t formatCandumpLine(const CanFrame& frame, double stamp, const char* c
     return 0;
   }
   auto at = static_cast<std::size_t>(n);
-  const std::size_t need = frame.remote ? 3 : 2U * frame.dlc + 2;
+  // A remote frame's requested length follows the R ("123#R3", as can-utils
+  // and python-can read it); without it a DLC > 0 would not survive the log.
+  const std::size_t need = frame.remote ? 4 : 2U * frame.dlc + 2;
   if (capacity - at < need) {
     return 0;
   }
   if (frame.remote) {
     out[at++] = 'R';
+    if (frame.dlc > 0) {
+      out[at++] = static_cast<char>('0' + frame.dlc);
+    }
   } else {
     at = static_cast<std::size_t>(writeHexBytes(frame.data.data(), frame.dlc, out + at) - out);
   }
@@ -103,7 +108,9 @@ bool parseCandumpLine(const std::string& line, CandumpRecord& record) {
   if (!frame.extended && id > 0x7FF) {
     return false;
   }
-  if (frame.extended && !frame.error && id > 0x1FFFFFFF) {
+  // An error frame's class bits are 29 bits too (CAN_ERR_MASK): the
+  // writer keeps only those, so more would not survive the log.
+  if (frame.extended && frame.id > 0x1FFFFFFF) {
     return false;
   }
   const std::string data = text.substr(hash + 1);

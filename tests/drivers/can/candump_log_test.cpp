@@ -45,6 +45,30 @@ TEST(CandumpFormat, WritesWhatCanUtilsWrites) {
   EXPECT_EQ(line(error, 3.0), "(3.000000) can0 20000040#0000000000000000\n");
 }
 
+// Found by tests/fuzz/fuzz_candump_log: a remote frame's DLC was dropped
+// ("7FF#R8" was written back as "7FF#R", read as DLC 0).
+TEST(CandumpFormat, RemoteFrameKeepsItsLength) {
+  CanFrame request;
+  request.id = 0x7FF;
+  request.remote = true;
+  request.dlc = 8;
+  const std::string text = line(request, 1.5);
+  EXPECT_EQ(text, "(1.500000) can0 7FF#R8\n");
+  CandumpRecord back;
+  ASSERT_TRUE(parseCandumpLine(text, back));
+  EXPECT_TRUE(sameFrame(back.frame, request));
+}
+
+// Found by tests/fuzz/fuzz_candump_log: an error frame with bits above
+// its 29 class bits was accepted, then written back without them.
+TEST(CandumpFormat, RejectsErrorFramesBeyondTheErrorMask) {
+  CandumpRecord r;
+  EXPECT_FALSE(parseCandumpLine("(1.0) can0 68038748#4D000000000000C4", r));
+  ASSERT_TRUE(parseCandumpLine("(1.0) can0 28038748#4D000000000000C4", r));
+  EXPECT_TRUE(r.frame.error);
+  EXPECT_EQ(r.frame.id, 0x08038748U);
+}
+
 TEST(CandumpFormat, ParsesCanUtilsAndPythonCanLines) {
   CandumpRecord r;
   ASSERT_TRUE(parseCandumpLine("(1436509052.249713) can0 12345678#DEADBEEF\n", r));
