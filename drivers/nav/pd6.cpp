@@ -116,7 +116,9 @@ bool Pd6Parser::decode(Pd6Record& r) noexcept {
   r.good = status == 'A';
   for (std::size_t i = 0; i < axes; ++i) {
     double mm_s = 0.0;
-    if (!number(f[1 + i], mm_s))
+    // A velocity is a 16-bit count of mm/s (-32768: none): anything beyond
+    // it is a damaged line (PD6 has no checksum), not a measurement.
+    if (!number(f[1 + i], mm_s) || mm_s < -32768.0 || mm_s > 32767.0)
       return false;
     if (mm_s == -32768.0)
       r.good = false;

@@ -68,5 +68,20 @@ TEST(Pd6Parser, MarksLostBottomAndRejectsMalformedLines) {
   EXPECT_EQ(parser.rejects()[static_cast<int>(Pd6Reject::kGarbage)], 1u);
 }
 
+// Found by tests/fuzz/fuzz_pd6: a damaged line's six-digit velocity
+// (-500 m/s) was delivered as a good measurement.
+TEST(Pd6Parser, RejectsAVelocityBeyondSixteenBits) {
+  Pd6Parser parser;
+  const auto records = parseAll(parser,
+                                ":BI,+20,-500100,+2,+1,A\r\n"
+                                ":BS,+32767,-32767,+0,A\r\n"
+                                ":BE,+32768,+0,+0,A\r\n",
+                                64);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0].kind, Pd6Kind::kBs);
+  EXPECT_DOUBLE_EQ(records[0].velocity[0], 32.767);
+  EXPECT_EQ(parser.rejects()[static_cast<int>(Pd6Reject::kMalformed)], 2u);
+}
+
 }  // namespace
 }  // namespace uvms::drivers
