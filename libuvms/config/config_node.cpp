@@ -37,6 +37,17 @@ const char* typeName<std::string>() {
   return "a string";
 }
 
+// A map key as text. A key that is itself a map or a sequence ("? [a]: b")
+// is an error at the key, not yaml-cpp's conversion exception (found by
+// tests/fuzz/fuzz_bt_tree: it escaped the tree loader).
+std::string keyText(const YAML::Node& key, const std::string& source, const std::string& path) {
+  try {
+    return key.as<std::string>();
+  } catch (const YAML::BadConversion&) {
+    ConfigNode(key, source, path).fail("a map key must be a scalar, not a map or a sequence");
+  }
+}
+
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::string source_name, std::string key_path)
@@ -113,7 +124,7 @@ void ConfigNode::expectOnly(const std::vector<std::string>& allowed) const {
     fail("expected a map");
   }
   for (const auto& entry : node_) {
-    const auto key = entry.first.as<std::string>();
+    const std::string key = keyText(entry.first, source_name_, key_path_);
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string list;
       for (const auto& name : allowed) {
@@ -195,7 +206,7 @@ std::vector<std::string> ConfigNode::keys() const {
   }
   std::vector<std::string> names;
   for (const auto& entry : node_) {
-    names.push_back(entry.first.as<std::string>());
+    names.push_back(keyText(entry.first, source_name_, key_path_));
   }
   return names;
 }

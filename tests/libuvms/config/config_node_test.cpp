@@ -1,5 +1,7 @@
 #include "libuvms/config/config_node.hpp"
 
+#include <functional>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -60,6 +62,18 @@ TEST(ConfigNode, UnknownKeyIsAnErrorAtItsLine) {
   const auto message = errorOf([&] { node.expectOnly({"gain"}); });
   EXPECT_THAT(message, HasSubstr("typo.yaml:2:1"));
   EXPECT_THAT(message, HasSubstr("unknown key 'gian'"));
+}
+
+// Found by tests/fuzz/fuzz_bt_tree: a key that is a sequence or a map made
+// yaml-cpp's conversion exception escape every strict loader.
+TEST(ConfigNode, NonScalarKeyIsAnErrorAtItsLine) {
+  const auto node = ConfigNode::parse("gain: 1\n? [a, b]\n: 2\n", "keys.yaml");
+  for (const auto& read : {std::function<void()>([&] { node.expectOnly({"gain"}); }),
+                           std::function<void()>([&] { static_cast<void>(node.keys()); })}) {
+    const auto message = errorOf(read);
+    EXPECT_THAT(message, HasSubstr("keys.yaml:2:3"));
+    EXPECT_THAT(message, HasSubstr("a map key must be a scalar"));
+  }
 }
 
 TEST(ConfigNode, SequenceElementsCarryIndexedPaths) {
