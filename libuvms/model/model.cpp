@@ -31,20 +31,52 @@ class CapturingOutputHandler final : public console_bridge::OutputHandler {
 };
 
 // urdfdom accepts a link that is the child of two joints (a kinematic loop)
-// and then builds a cyclic tree; walking it would never end.
-void rejectJointLoops(const urdf::ModelInterface& model, const std::string& name) {
+// and then builds a cyclic tree; walking it would never end, and its links'
+// shared pointers to their children keep each other alive: the cycle is cut
+// before the model is dropped (LeakSanitizer, tests/fuzz/fuzz_urdf).
+void rejectJointLoops(urdf::ModelInterface& model, const std::string& name) {
   std::map<std::string, std::string> parent_joint_of;
   for (const auto& [joint_name, joint] : model.joints_) {
     const auto [it, inserted] = parent_joint_of.emplace(joint->child_link_name, joint_name);
     if (!inserted) {
-      throw ModelError(name + ": joint loop: link '" + joint->child_link_name +
-                       "' is the child of both joint '" + it->second + "' and joint '" +
-                       joint_name + "' (a URDF must be a tree)");
+      const std::string message = name + ": joint loop: link '" + joint->child_link_name +
+                                  "' is the child of both joint '" + it->second + "' and joint '" +
+                                  joint_name + "' (a URDF must be a tree)";
+      for (const auto& [link_name, link] : model.links_) {
+        link->child_links.clear();
+        link->child_joints.clear();
+      }
+      throw ModelError(message);
     }
   }
 }
 
+// TinyXML 2.6.2 (under urdfdom) steps over a multi-byte UTF-8 character by
+// its lead byte's length: a character cut short at the end of the text makes
+// it read past the buffer (AddressSanitizer, tests/fuzz/fuzz_urdf). XML is
+// UTF-8 text without NUL bytes: anything else is refused before parsing.
+void requireUtf8Text(const std::string& xml, const std::string& name) {
+  for (std::size_t i = 0; i < xml.size();) {
+    const auto lead = static_cast<unsigned char>(xml[i]);
+    const std::size_t length = lead < 0x80           ? 1
+                               : (lead >> 5) == 0x6  ? 2
+                               : (lead >> 4) == 0xE  ? 3
+                               : (lead >> 3) == 0x1E ? 4
+                                                     : 0;
+    bool valid = lead != 0 && length > 0 && i + length <= xml.size();
+    for (std::size_t k = 1; valid && k < length; ++k) {
+      valid = (static_cast<unsigned char>(xml[i + k]) & 0xC0) == 0x80;
+    }
+    if (!valid) {
+      throw ModelError(name + ": invalid URDF: byte " + std::to_string(i) +
+                       " is not UTF-8 text (XML)");
+    }
+    i += length;
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parseUrdf(const std::string& xml, const std::string& name) {
+  requireUtf8Text(xml, name);
   CapturingOutputHandler handler;
   console_bridge::useOutputHandler(&handler);
   urdf::ModelInterfaceSharedPtr model;

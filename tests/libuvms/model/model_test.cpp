@@ -124,6 +124,19 @@ TEST(Model, JointLoopIsRejected) {
                              HasSubstr("'back'")));
 }
 
+// Found by tests/fuzz/fuzz_urdf: TinyXML read past the text after a
+// truncated UTF-8 character; a NUL byte hid the rest of the file.
+TEST(Model, TextThatIsNotUtf8IsRejected) {
+  for (const std::string& bad : {twoLinkUrdf() + "\xee\x02", twoLinkUrdf() + "\xc3",
+                                 twoLinkUrdf() + std::string(1, '\0') + "<robot/>"}) {
+    const auto message = errorOf<ModelError>(
+        [&] { buildModelFromText(bad, "bytes.urdf", kTwoLinkConfig, "c.yaml"); });
+    EXPECT_THAT(message, AllOf(HasSubstr("bytes.urdf"), HasSubstr("not UTF-8")));
+  }
+  EXPECT_NO_THROW(static_cast<void>(buildModelFromText(
+      "<!-- d\xc3\xa9j\xc3\xa0 vu -->\n" + twoLinkUrdf(), "utf8.urdf", kTwoLinkConfig, "c.yaml")));
+}
+
 TEST(Model, InvertedLimitsAreRejected) {
   const auto message = errorOf<ModelError>(
       [&] { buildModelFromText(twoLinkUrdf("2"), "arm.urdf", kTwoLinkConfig, "c.yaml"); });
