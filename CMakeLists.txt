@@ -4,6 +4,7 @@ project(uvms VERSION 0.1.0 DESCRIPTION "Autonomy stack for an intervention AUV" 
 option(UVMS_BUILD_TESTS "Build the test suites" ON)
 option(UVMS_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(UVMS_WERROR "Treat warnings in our own targets as errors" OFF)
+option(UVMS_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; the fuzz preset)" OFF)
 set(UVMS_PYTHON "" CACHE FILEPATH "Python of the tools venv (interop tests are skipped without it)")
 
 set(CMAKE_CXX_STANDARD 17)
@@ -40,14 +41,32 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 # Where the apps look for their default configuration when run from the build tree.
 set(UVMS_SOURCE_CONFIG_DIR ${PROJECT_SOURCE_DIR}/apps/config)
 
+# The fuzz preset: every library of ours instrumented for libFuzzer's coverage
+# feedback and checked by ASan and UBSan (a UB report aborts, so the fuzzer
+# counts it as a crash); the targets themselves link libFuzzer's main
+# (tests/fuzz/CMakeLists.txt). The default gcc build never sees these flags.
+if(UVMS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "UVMS_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(libuvms)
 add_subdirectory(drivers)
 add_subdirectory(mission)
 add_subdirectory(apps)
 
-if(UVMS_BUILD_TESTS)
+if(UVMS_BUILD_TESTS OR UVMS_FUZZ)
   enable_testing()
+endif()
+if(UVMS_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(UVMS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(UvmsInstall)

@@ -2,13 +2,16 @@
 # One entry point for a fresh Debian 12 machine (run as root):
 #
 #   tools/setup.sh mission   install, build, run the CP-survey mission in the simulator
-#   tools/setup.sh test      install, build, run every test suite, then the cross
-#                            step below (what CI runs)
+#   tools/setup.sh test      install, build, run every test suite, then the fuzz
+#                            and cross steps below (what CI runs)
 #   tools/setup.sh deps      install only (Debian packages + Python venv)
 #   tools/setup.sh build     install and build only
 #   tools/setup.sh cross     cross-build everything for aarch64, run every unit test
 #                            and the default mission under qemu
 #   tools/setup.sh cross-ci  only the cross step of `test` (a subset, see below)
+#   tools/setup.sh fuzz [ARGS]  install clang, run tools/fuzz.sh ARGS (every parser's
+#                            libFuzzer target, 10^6 executions each by default)
+#   tools/setup.sh fuzz-ci   only the fuzz step of `test` (see below)
 #
 # Idempotent: packages already present are not reinstalled, the Python
 # virtual environment is rebuilt only when tools/requirements.txt changes, and
@@ -43,6 +46,9 @@ DEBIAN_PACKAGES=(
 # libraries come from a sysroot (tools/cross/make_sysroot.sh), never from
 # arm64 packages installed on the host.
 CROSS_PACKAGES=(gcc-aarch64-linux-gnu g++-aarch64-linux-gnu qemu-user)
+
+# For `fuzz` and `test`: clang and its runtime libraries (libFuzzer, ASan, UBSan).
+FUZZ_PACKAGES=(clang-14 libclang-rt-14-dev)
 
 # The cross step of `test` (CI: 2 cores, the whole run well under 30 min).
 # Measured on the 2-core machine (docs/deployment.md, "CI"): the full cross
@@ -159,6 +165,21 @@ cross_ci() {
     --output-on-failure --no-tests=error -j2 --timeout 900
 }
 
+# The fuzz step of `test` (docs/reliability.md, "Fuzzing"): builds the
+# libFuzzer targets (preset fuzz, build/fuzz), replays every seed of
+# tests/fuzz/corpus once (ctest label fuzz), then fuzzes each target briefly
+# (20000 executions or 10 s) from a fresh work corpus. FUZZ_CI_COST
+fuzz_ci() {
+  log "Fuzz: build the libFuzzer targets, replay the seed corpora, fuzz each briefly"
+  cmake --preset fuzz -S "${ROOT}" >/dev/null
+  cmake --build --preset fuzz
+  ctest --test-dir "${ROOT}/build/fuzz" -L fuzz --output-on-failure --no-tests=error -j2
+  local work
+  work="$(mktemp -d)"
+  "${ROOT}/tools/fuzz.sh" --runs 20000 --max-time 10 --work "${work}"
+  rm -rf "${work}"
+}
+
 run_mission() {
   "${ROOT}/tools/run_mission.sh" "${BUILD_DIR}" "$@"
 }
@@ -170,8 +191,8 @@ main() {
     deps) install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv ;;
     build) install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv; configure_and_build ;;
     test)
-      install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"
-      setup_python_venv; configure_and_build; run_tests; cross_ci
+      install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}" "${FUZZ_PACKAGES[@]}"
+      setup_python_venv; configure_and_build; run_tests; fuzz_ci; cross_ci
       ;;
     mission)
       install_debian_packages "${DEBIAN_PACKAGES[@]}"; setup_python_venv
@@ -179,8 +200,10 @@ main() {
       ;;
     cross) install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"; cross_build_and_test ;;
     cross-ci) install_debian_packages "${DEBIAN_PACKAGES[@]}" "${CROSS_PACKAGES[@]}"; cross_ci ;;
+    fuzz) install_debian_packages "${DEBIAN_PACKAGES[@]}" "${FUZZ_PACKAGES[@]}"; "${ROOT}/tools/fuzz.sh" "$@" ;;
+    fuzz-ci) install_debian_packages "${DEBIAN_PACKAGES[@]}" "${FUZZ_PACKAGES[@]}"; fuzz_ci ;;
     *)
-      sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,18p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 2
       ;;
   esac

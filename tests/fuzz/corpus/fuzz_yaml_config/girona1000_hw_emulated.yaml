@@ -1,0 +1,86 @@
+# The Girona1000's devices as uvms_emulator serves them on this machine
+# (docs/emulator.md): the same devices and addresses as girona1000_hw.yaml,
+# with each CAN bus an slcan pseudo-terminal that the emulator links at the
+# path given here, and the Bravo on UDP at 127.0.0.1. uvms_emulator reads
+# this file to know what to emulate; uvms_hw and the drivers open it as
+# they open the vehicle's. Numbers marked ESTIMATE are as in
+# girona1000_hw.yaml, except the watchdog and SDO timeouts, widened here
+# (ESTIMATE): the emulator and the drivers run as ordinary processes on a
+# shared build machine (two cores, load average 7-8 during the campaign),
+# where a process stalled for over 100 ms made uvms_hw fault the Bravo, its
+# F/T sensor and the drives at the vehicle's 0.1 s. The vehicle's own
+# timeouts stay in girona1000_hw.yaml.
+
+can_buses:
+  vehicle: {type: slcan, device: /tmp/uvms_emulator/vehicle_can, baud: 115200, bitrate: 1000000}
+  arm: {type: slcan, device: /tmp/uvms_emulator/arm_can, baud: 115200, bitrate: 1000000}
+
+bravo:
+  # The emulated arm listens on 127.0.0.1:6789 and answers whoever writes.
+  transport: {type: udp, address: 127.0.0.1, port: 6789, local_port: 0}
+  feedback: heartbeat
+  heartbeat_rate: 100  # [Hz] POSITION/VELOCITY/MODE stream, matches the control rate
+  watchdog_timeout: 0.5  # [s] widened (header)
+  start_timeout: 3.0
+  # Device IDs of the Bravo 7: 0x07 base rotation ... 0x02 wrist rotation
+  # (0x01 is the jaw, replaced here by the CP probe). Offsets and directions:
+  # ESTIMATE (zero and +1 until calibrated against the URDF zero pose).
+  joints:
+    - {name: bravo_joint1, device_id: 0x07}
+    - {name: bravo_joint2, device_id: 0x06}
+    - {name: bravo_joint3, device_id: 0x05}
+    - {name: bravo_joint4, device_id: 0x04}
+    - {name: bravo_joint5, device_id: 0x03}
+    - {name: bravo_joint6, device_id: 0x02}
+  ft_sensor: {device_id: 0x0D, watchdog_timeout: 0.5}
+
+thrusters:
+  bus: vehicle
+  node_id: 100  # ours
+  priority: 8
+  status_timeout: 0.5  # [s] widened (header)
+  start_timeout: 3.0
+  node_status_period: 0.5
+  # Allocation order of controller_vectorial.yaml (thrusters 1-6). ESC
+  # indices and directions: ESTIMATE, to be confirmed on the vehicle.
+  escs:
+    - {esc_index: 0}
+    - {esc_index: 1}
+    - {esc_index: 2}
+    - {esc_index: 3}
+    - {esc_index: 4}
+    - {esc_index: 5}
+
+# The ECA 5E Micro as CiA 402 drives (docs/eca_canopen.md). Encoder
+# resolution ESTIMATE: 2^17 counts per motor turn through a 100:1 gear,
+# 131072 * 100 / (2 pi) = 2086077 counts/rad; velocity in counts/s.
+eca_arm:
+  bus: arm
+  mode: velocity
+  heartbeat_period: 0.1
+  heartbeat_timeout: 1.0  # [s] widened (header)
+  feedback_period: 0.01
+  feedback_timeout: 0.5  # [s] widened (header)
+  sdo_timeout: 0.5  # [s] widened (header)
+  start_timeout: 5.0
+  acceleration: 0.5  # [rad/s^2]
+  joints:
+    - {name: eca_joint1, node_id: 1, counts_per_unit: 2086077}
+    - {name: eca_joint2, node_id: 2, counts_per_unit: 2086077}
+    - {name: eca_joint3, node_id: 3, counts_per_unit: 2086077}
+    - {name: eca_joint4, node_id: 4, counts_per_unit: 2086077}
+
+eca_piston:
+  bus: arm
+  mode: position
+  heartbeat_period: 0.1
+  heartbeat_timeout: 1.0  # [s] widened (header)
+  feedback_period: 0.01
+  feedback_timeout: 0.5  # [s] widened (header)
+  sdo_timeout: 0.5  # [s] widened (header)
+  start_timeout: 5.0
+  acceleration: 0.05     # [m/s^2]
+  profile_velocity: 0.02  # [m/s], the URDF's eca_piston velocity limit
+  # ESTIMATE: a 2 mm lead screw with 4096 counts per turn = 2048000 counts/m.
+  joints:
+    - {name: eca_piston, node_id: 5, counts_per_unit: 2048000}
