@@ -36,8 +36,15 @@ void checkReading(const CpLineFormat& format, const NmeaSentence& sentence) {
     return;
   }
   UVMS_FUZZ_CHECK(std::isfinite(volts) && std::abs(volts) <= format.max_abs_potential);
-  char text[NmeaFramer::kMaxLine];
+  // The encoder's talker is configuration (two letters): a sentence whose
+  // talker holds other bytes (NUL, controls) is not re-encoded.
   const std::string_view talker = sentence.address.substr(0, 2);
+  for (const char c : talker) {
+    if (c < '!' || c > '~') {
+      return;
+    }
+  }
+  char text[NmeaFramer::kMaxLine];
   const std::size_t n = encodeCpReading(format, talker, volts, text, sizeof(text));
   UVMS_FUZZ_CHECK(n > 0);
   NmeaFramer framer;
