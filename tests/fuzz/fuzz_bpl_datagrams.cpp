@@ -1,7 +1,8 @@
 // The Bravo's BPL-over-UDP receive path: datagrams into bpl::Link
 // (drivers/serial/bpl_link.hpp), its parser, and the two listeners behind
-// it, BravoArm (joints 0x02-0x07) and BravoFtSensor (0x0D), ticked as the
-// control loop ticks them. The input is a sequence of ticks, each a few
+// it, BravoArm (joints 0x02-0x07) and BravoFtSensor (0x0D) configured as
+// apps/config/girona1000_hw.yaml configures them, ticked as the control
+// loop ticks them. The input is a sequence of ticks, each a few
 // datagrams. Invariants: whatever arrives, the joint feedback the mission
 // reads is sane (feedback_watch.hpp), the wrench finite, and the link
 // delivers no more packets than frames ended.
@@ -20,33 +21,15 @@
 #include "tests/fuzz/datagram_transport.hpp"
 #include "tests/fuzz/feedback_watch.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
-#include "tests/fuzz/girona_model.hpp"
+#include "tests/fuzz/girona1000.hpp"
 
 namespace {
 
 using namespace uvms;
 
-// The bravo section of apps/config/girona1000_hw.yaml (device IDs, one
-// reversed joint and an offset so that both branches of the mapping run).
-const char* kBravoYaml = R"(
-transport: {type: udp, address: 127.0.0.1, port: 6789}
-feedback: heartbeat
-heartbeat_rate: 50
-watchdog_timeout: 0.1
-start_timeout: 1.0
-joints:
-  - {name: bravo_joint1, device_id: 0x07}
-  - {name: bravo_joint2, device_id: 0x06}
-  - {name: bravo_joint3, device_id: 0x05, direction: -1}
-  - {name: bravo_joint4, device_id: 0x04}
-  - {name: bravo_joint5, device_id: 0x03}
-  - {name: bravo_joint6, device_id: 0x02, offset: 0.5}
-ft_sensor: {device_id: 0x0D, watchdog_timeout: 0.2}
-)";
-
 const drivers::BravoConfig& bravoConfig() {
-  static const drivers::BravoConfig config = drivers::parseBravoConfig(
-      ConfigNode::parse(kBravoYaml, "fuzz_bravo.yaml"), fuzz::girona1000());
+  static const drivers::BravoConfig config =
+      drivers::parseBravoConfig(fuzz::girona1000Hardware()["bravo"], fuzz::girona1000());
   return config;
 }
 

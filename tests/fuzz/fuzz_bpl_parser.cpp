@@ -12,6 +12,7 @@
 #include "drivers/serial/bpl_codec.hpp"
 #include "drivers/serial/bpl_parser.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
+#include "tests/fuzz/reads.hpp"
 
 namespace {
 
@@ -44,10 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Parser parser;
   std::uint64_t delivered = 0;
   std::uint64_t terminators = 0;
-  while (input.remaining_bytes() > 0) {
-    // A read of 1..256 bytes, as a serial port hands them over.
-    const std::size_t chunk = input.ConsumeIntegralInRange<std::size_t>(1, 256);
-    const std::vector<std::uint8_t> bytes = input.ConsumeBytes<std::uint8_t>(chunk);
+  uvms::fuzz::forEachRead(input, 256, [&](const std::vector<std::uint8_t>& bytes) {
     for (const std::uint8_t b : bytes) {
       terminators += b == 0 ? 1 : 0;
     }
@@ -55,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       ++delivered;
       checkRoundTrip(packet);
     });
-  }
+  });
   const ParserStats& stats = parser.stats();
   UVMS_FUZZ_CHECK(stats.packets == delivered);
   UVMS_FUZZ_CHECK(stats.packets + stats.rejected() <= terminators);

@@ -8,9 +8,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "drivers/can/candump_log.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
+#include "tests/fuzz/lines.hpp"
 
 namespace {
 
@@ -44,12 +46,7 @@ void checkLine(const std::string& line) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t end = std::min(text.find('\n', start), text.size());
-    checkLine(text.substr(start, end - start));
-    start = end + 1;
-  }
+  uvms::fuzz::forEachLine(std::string_view(reinterpret_cast<const char*>(data), size), '\n',
+                          [](std::string_view line) { checkLine(std::string(line)); });
   return 0;
 }

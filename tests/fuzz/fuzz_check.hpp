@@ -5,10 +5,23 @@
 // where, then aborts, so libFuzzer saves the input as a crash like any
 // sanitizer report. Unlike UVMS_ASSERT it is never compiled out.
 
+#include <array>
+#include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 
 namespace uvms::fuzz {
+
+template <std::size_t N>
+bool allFinite(const std::array<double, N>& values) {
+  for (const double v : values) {
+    if (!std::isfinite(v)) {
+      return false;
+    }
+  }
+  return true;
+}
 
 [[noreturn]] inline void invariantFailed(const char* condition, const char* file, int line) {
   std::fprintf(stderr, "%s:%d: fuzz invariant failed: %s\n", file, line, condition);

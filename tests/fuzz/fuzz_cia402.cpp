@@ -23,7 +23,7 @@
 #include "libuvms/config/config_node.hpp"
 #include "tests/fuzz/feedback_watch.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
-#include "tests/fuzz/girona_model.hpp"
+#include "tests/fuzz/girona1000.hpp"
 #include "tests/fuzz/memory_can.hpp"
 
 namespace {
@@ -31,21 +31,15 @@ namespace {
 using namespace uvms;
 using namespace uvms::drivers;
 
-const ConfigNode& hardwareYaml() {
-  static const ConfigNode root =
-      ConfigNode::loadFile(std::string(UVMS_SOURCE_DIR) + "/apps/config/girona1000_hw.yaml");
-  return root;
-}
-
 const Cia402Config& armConfig() {
   static const Cia402Config config =
-      parseCia402Config(hardwareYaml()["eca_arm"], fuzz::girona1000(), "eca_arm");
+      parseCia402Config(fuzz::girona1000Hardware()["eca_arm"], fuzz::girona1000(), "eca_arm");
   return config;
 }
 
 const Cia402Config& pistonConfig() {
   static const Cia402Config config =
-      parseCia402Config(hardwareYaml()["eca_piston"], fuzz::girona1000(), "eca_piston");
+      parseCia402Config(fuzz::girona1000Hardware()["eca_piston"], fuzz::girona1000(), "eca_piston");
   return config;
 }
 

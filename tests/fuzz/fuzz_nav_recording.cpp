@@ -16,6 +16,7 @@
 
 #include "drivers/nav/nav_recording.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
+#include "tests/fuzz/lines.hpp"
 #include "tests/fuzz/scratch_file.hpp"
 
 namespace {
@@ -62,12 +63,7 @@ void readFile(const std::string& path) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const uvms::fuzz::ScratchFile file("dive.navrec");
   readFile(file.write(data, size));
-  const std::string_view text(reinterpret_cast<const char*>(data), size);
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t end = std::min(text.find('\n', start), text.size());
-    checkLine(text.substr(start, end - start));
-    start = end + 1;
-  }
+  uvms::fuzz::forEachLine(std::string_view(reinterpret_cast<const char*>(data), size), '\n',
+                          checkLine);
   return 0;
 }

@@ -113,16 +113,6 @@ bool finite(const NmeaAttitude& a) {
          std::isfinite(a.heading_sd);
 }
 
-template <std::size_t N>
-bool finite(const std::array<double, N>& values) {
-  for (const double v : values) {
-    if (!std::isfinite(v)) {
-      return false;
-    }
-  }
-  return true;
-}
-
 void decodeAll(const NmeaSentence& sentence) {
   NmeaGga gga;
   if (decodeGga(sentence, gga) == NmeaDecode::kOk) {
@@ -151,8 +141,9 @@ void decodeAll(const NmeaSentence& sentence) {
   }
   NmeaVnymr vnymr;
   if (decodeVnymr(sentence, vnymr) == NmeaDecode::kOk) {
-    UVMS_FUZZ_CHECK(std::isfinite(vnymr.yaw_deg) && finite(vnymr.acceleration) &&
-                    finite(vnymr.angular_rate) && finite(vnymr.magnetic));
+    UVMS_FUZZ_CHECK(std::isfinite(vnymr.yaw_deg) && uvms::fuzz::allFinite(vnymr.acceleration) &&
+                    uvms::fuzz::allFinite(vnymr.angular_rate) &&
+                    uvms::fuzz::allFinite(vnymr.magnetic));
   }
   checkHeading(sentence);
   checkDepth(sentence);

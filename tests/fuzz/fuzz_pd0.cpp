@@ -14,27 +14,19 @@
 #include "drivers/nav/pd0.hpp"
 #include "drivers/nav/pd0_encoder.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
+#include "tests/fuzz/reads.hpp"
 
 namespace {
 
 using namespace uvms::drivers;
-
-template <std::size_t N>
-bool finite(const std::array<double, N>& values) {
-  for (const double v : values) {
-    if (!std::isfinite(v)) {
-      return false;
-    }
-  }
-  return true;
-}
 
 void checkEnsemble(const Pd0Ensemble& ensemble) {
   const Pd0VariableLeader& v = ensemble.variable;
   UVMS_FUZZ_CHECK(std::isfinite(v.sound_speed) && std::isfinite(v.depth) &&
                   std::isfinite(v.heading_deg) && std::isfinite(v.pitch_deg) &&
                   std::isfinite(v.roll_deg) && std::isfinite(v.pressure_pa));
-  UVMS_FUZZ_CHECK(finite(ensemble.bottom.range) && finite(ensemble.bottom.velocity));
+  UVMS_FUZZ_CHECK(uvms::fuzz::allFinite(ensemble.bottom.range) &&
+                  uvms::fuzz::allFinite(ensemble.bottom.velocity));
   std::vector<std::uint8_t> encoded(pd0EncodedSize(ensemble, false));
   const std::size_t n = encodePd0(ensemble, false, encoded.data(), encoded.size());
   UVMS_FUZZ_CHECK(n == encoded.size());
@@ -72,9 +64,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider input(data, size);
   Pd0Framer framer;
   std::uint64_t delivered = 0;
-  while (input.remaining_bytes() > 0) {
-    const std::size_t chunk = input.ConsumeIntegralInRange<std::size_t>(1, 1024);
-    const std::vector<std::uint8_t> bytes = input.ConsumeBytes<std::uint8_t>(chunk);
+  uvms::fuzz::forEachRead(input, 1024, [&](const std::vector<std::uint8_t>& bytes) {
     std::size_t offset = 0;
     while (offset < bytes.size()) {
       const std::size_t taken = framer.feed(bytes.data() + offset, bytes.size() - offset);
@@ -89,7 +79,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       // A full buffer must yield or drop something, or the driver stalls.
       UVMS_FUZZ_CHECK(taken > 0 || any);
     }
-  }
+  });
   UVMS_FUZZ_CHECK(framer.ensembles() == delivered);
   return 0;
 }

@@ -12,6 +12,7 @@
 
 #include "drivers/nav/pd6.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
+#include "tests/fuzz/reads.hpp"
 
 namespace {
 
@@ -38,9 +39,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider input(data, size);
   Pd6Parser parser;
   std::size_t records = 0;
-  while (input.remaining_bytes() > 0) {
-    const std::size_t chunk = input.ConsumeIntegralInRange<std::size_t>(1, 128);
-    const std::vector<std::uint8_t> bytes = input.ConsumeBytes<std::uint8_t>(chunk);
+  uvms::fuzz::forEachRead(input, 128, [&](const std::vector<std::uint8_t>& bytes) {
     std::size_t offset = 0;
     while (offset < bytes.size()) {
       Pd6Record record;
@@ -51,7 +50,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         checkRecord(record);
       }
     }
-  }
+  });
   UVMS_FUZZ_CHECK(records <= line_ends);
   return 0;
 }

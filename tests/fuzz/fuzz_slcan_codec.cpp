@@ -11,12 +11,15 @@
 #include <cstdint>
 #include <fuzzer/FuzzedDataProvider.h>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "drivers/can/slcan_codec.hpp"
 #include "drivers/can/slcan_transport.hpp"
 #include "tests/fuzz/datagram_transport.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
+#include "tests/fuzz/lines.hpp"
+#include "tests/fuzz/reads.hpp"
 
 namespace {
 
@@ -26,9 +29,9 @@ bool validFrame(const CanFrame& frame) {
   return frame.dlc <= 8 && frame.id <= (frame.extended ? 0x1FFFFFFFU : 0x7FFU) && !frame.error;
 }
 
-void checkLine(const char* line, std::size_t length) {
+void checkLine(std::string_view line) {
   CanFrame frame;
-  if (parseSlcanLine(line, length, frame) != SlcanLine::kFrame) {
+  if (parseSlcanLine(line.data(), line.size(), frame) != SlcanLine::kFrame) {
     return;
   }
   UVMS_FUZZ_CHECK(validFrame(frame));
@@ -43,34 +46,25 @@ void checkLine(const char* line, std::size_t length) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const char* text = reinterpret_cast<const char*>(data);
-  std::size_t start = 0;
-  std::size_t line_ends = 0;
-  for (std::size_t i = 0; i <= size; ++i) {
-    if (i == size || text[i] == '\r') {
-      checkLine(text + start, i - start);
-      start = i + 1;
-    }
-    if (i < size && (text[i] == '\r' || text[i] == '\a')) {
-      ++line_ends;
-    }
-  }
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  uvms::fuzz::forEachLine(text, '\r', [](std::string_view line) { checkLine(line); });
+  const auto line_ends = static_cast<std::size_t>(
+      std::count_if(text.begin(), text.end(), [](char c) { return c == '\r' || c == '\a'; }));
 
   auto owned = std::make_unique<uvms::fuzz::DatagramTransport>();
   uvms::fuzz::DatagramTransport& port = *owned;
   SlcanTransport transport(std::move(owned), 500000);
   FuzzedDataProvider input(data, size);
   std::size_t frames = 0;
-  while (input.remaining_bytes() > 0) {
-    const std::size_t chunk = input.ConsumeIntegralInRange<std::size_t>(1, 512);
-    port.deliver(input.ConsumeBytes<std::uint8_t>(chunk));
+  uvms::fuzz::forEachRead(input, 512, [&](const std::vector<std::uint8_t>& bytes) {
+    port.deliver(bytes);
     CanFrame frame;
     while (transport.receive(frame)) {
       UVMS_FUZZ_CHECK(validFrame(frame));
       ++frames;
     }
-  }
-  // The stream view consumes chunk sizes from the same bytes, so it sees at
+  });
+  // The stream view consumes read sizes from the same bytes, so it sees at
   // most as many line ends as the whole input holds.
   UVMS_FUZZ_CHECK(frames <= line_ends);
   UVMS_FUZZ_CHECK(transport.stats().rx_frames == frames);

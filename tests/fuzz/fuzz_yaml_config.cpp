@@ -20,7 +20,7 @@
 #include "drivers/serial/bravo_config.hpp"
 #include "libuvms/config/config_node.hpp"
 #include "tests/fuzz/fuzz_check.hpp"
-#include "tests/fuzz/girona_model.hpp"
+#include "tests/fuzz/girona1000.hpp"
 #include "tests/fuzz/yaml_walk.hpp"
 
 namespace {

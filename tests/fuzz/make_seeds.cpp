@@ -24,10 +24,10 @@
 #include "drivers/cp/cp_line_format.hpp"
 #include "drivers/nav/nav_recording.hpp"
 #include "drivers/nav/nmea_messages.hpp"
-#include "drivers/nav/pd0_encoder.hpp"
 #include "drivers/serial/bpl_codec.hpp"
 #include "drivers/serial/cobs.hpp"
 #include "libuvms/config/config_node.hpp"
+#include "tests/drivers/nav/pd0_test_ensemble.hpp"
 #include "tests/fuzz/fuzz_input_builder.hpp"
 
 namespace {
@@ -341,41 +341,11 @@ std::vector<std::string> nmeaLines() {
   return lines;
 }
 
+// The ensemble the PD0 tests start from (tests/drivers/nav/pd0_test_ensemble.hpp).
 Pd0Ensemble pd0Ensemble(std::uint32_t number) {
-  Pd0Ensemble e;
-  e.has_fixed = e.has_variable = e.has_bottom = true;
-  e.fixed.firmware_version = 51;
-  e.fixed.firmware_revision = 40;
-  e.fixed.system_configuration = 0x4A4A;
-  e.fixed.beams = 4;
-  e.fixed.cells = 3;
-  e.fixed.coordinate_transform = 0x1F;
-  e.fixed.beam_angle_deg = 30.0;
+  Pd0Ensemble e = testing::testEnsemble();
   e.variable.ensemble_number = number;
-  e.variable.rtc = {26, 12, 17, 20, 15, 0, 50};
-  e.variable.sound_speed = 1500.0;
-  e.variable.depth = 12.3;
-  e.variable.heading_deg = 90.5;
-  e.variable.pitch_deg = -1.2;
-  e.variable.roll_deg = 0.8;
-  e.variable.temperature_c = 14.25;
-  e.variable.has_pressure = true;
-  e.variable.pressure_pa = 123450.0;
-  for (std::size_t i = 0; i < 4; ++i) {
-    e.bottom.range[i] = 8.5 + 0.1 * static_cast<double>(i);
-    e.bottom.velocity[i] = 0.25 - 0.1 * static_cast<double>(i);
-    e.bottom.valid[i] = i != 3;
-    e.bottom.correlation[i] = 200;
-    e.bottom.amplitude[i] = 90;
-    e.bottom.percent_good[i] = 100;
-  }
   return e;
-}
-
-Bytes pd0Bytes(const Pd0Ensemble& e, bool profile) {
-  Bytes out(pd0EncodedSize(e, profile));
-  out.resize(encodePd0(e, profile, out.data(), out.size()));
-  return out;
 }
 
 void navSeeds() {
@@ -397,12 +367,12 @@ void navSeeds() {
 
   fuzz::FuzzInputBuilder pd0;
   for (const bool profile : {false, true}) {
-    const Bytes ensemble = pd0Bytes(pd0Ensemble(profile ? 7 : 6), profile);
+    const Bytes ensemble = testing::encoded(pd0Ensemble(profile ? 7 : 6), profile);
     pd0.integer<std::size_t>(ensemble.size(), 1, 1024);
     pd0.run(ensemble);
   }
   writeSeed("fuzz_pd0", "bottom_track", pd0.bytes());
-  writeSeed("fuzz_pd0", "one_ensemble", pd0Bytes(pd0Ensemble(1), false));
+  writeSeed("fuzz_pd0", "one_ensemble", testing::encoded(pd0Ensemble(1), false));
 
   writeSeed(
       "fuzz_pd6", "bottom_track",
@@ -426,7 +396,7 @@ void navSeeds() {
   record(NavStream::kAhrs, text(nmea[5]));
   record(NavStream::kGps, text(nmea[1]));
   record(NavStream::kDepth, text(nmea[4]));
-  record(NavStream::kDvl, pd0Bytes(pd0Ensemble(2), false));
+  record(NavStream::kDvl, testing::encoded(pd0Ensemble(2), false));
   writeSeed("fuzz_nav_recording", "dive", text(recording));
 }
 
