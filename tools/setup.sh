@@ -168,7 +168,12 @@ cross_ci() {
 # The fuzz step of `test` (docs/reliability.md, "Fuzzing"): builds the
 # libFuzzer targets (preset fuzz, build/fuzz), replays every seed of
 # tests/fuzz/corpus once (ctest label fuzz), then fuzzes each target briefly
-# (20000 executions or 10 s) from a fresh work corpus. FUZZ_CI_COST
+# (20000 executions or 10 s) from a fresh work corpus. Measured 2026-12-17
+# from a fresh clone on the 2-core machine, with other engineers' builds and
+# a fuzz campaign running (load 6-8): 4 min 2 s with a warm ccache (CPU
+# 1 min 42 s); 21 min 34 s with CCACHE_DISABLE=1, of which the fuzzing is
+# 2 min 13 s and the replay 19 s, for 6 min 27 s of CPU in all: about 5 min
+# on an idle machine (docs/reliability.md, "In CI").
 fuzz_ci() {
   log "Fuzz: build the libFuzzer targets, replay the seed corpora, fuzz each briefly"
   cmake --preset fuzz -S "${ROOT}" >/dev/null

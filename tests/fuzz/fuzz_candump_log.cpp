@@ -39,8 +39,10 @@ void checkLine(const std::string& line) {
   UVMS_FUZZ_CHECK(parseCandumpLine(formatted, again));
   UVMS_FUZZ_CHECK(sameFrame(frame, again.frame));
   UVMS_FUZZ_CHECK(again.channel == record.channel);
+  // One microsecond: the format's resolution (a stamp half-way between two
+  // is rounded either way).
   UVMS_FUZZ_CHECK(std::abs(again.stamp - record.stamp) <=
-                  5e-7 * std::max(1.0, std::abs(record.stamp)));
+                  1e-6 * std::max(1.0, std::abs(record.stamp)));
 }
 
 }  // namespace
