@@ -349,6 +349,9 @@ void EmulatedVehicle::writeStats(std::ostream& out) const {
     json.endObject();
   }
   json.endArray();
+  if (navigation_) {
+    json.key("navigation_unrouted").value(static_cast<double>(navigation_->unrouted()));
+  }
   json.key("streams").beginArray();
   for (const Stream& stream : streams_) {
     json.beginObject();

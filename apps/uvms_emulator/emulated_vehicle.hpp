@@ -58,8 +58,8 @@ class EmulatedVehicle {
   /// The wires as JSON: each bus's pty and link, the Bravo's address, each
   /// stream's (navigation sensors, CP meter) pty and link or UDP addresses.
   void writePorts(std::ostream& out) const;
-  /// Per-device traffic counters as JSON, and per stream what it wrote and
-  /// dropped.
+  /// Per-device traffic counters as JSON, per stream what it wrote and
+  /// dropped, and the navigation samples of sensors the file does not wire.
   void writeStats(std::ostream& out) const;
 
  private:

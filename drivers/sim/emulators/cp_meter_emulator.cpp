@@ -16,7 +16,7 @@ void CpMeterEmulator::update(double now) noexcept {
     line.size = encodeCpReading(format_, "YX", reading.potential,
                                 reinterpret_cast<char*>(line.bytes.data()), line.bytes.size());
     if (line.size == 0) {
-      ++unencoded_;
+      output_.countDropped(0);
     } else {
       output_.send(line, now);
     }

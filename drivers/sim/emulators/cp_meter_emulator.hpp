@@ -29,13 +29,11 @@ class CpMeterEmulator final : public EmulatedDevice {
 
   const char* name() const noexcept override { return "cp_meter"; }
   bool reportsFaults() const noexcept override { return false; }
-  /// Sends the meter's reading if it is new. Never blocks or allocates.
+  /// Sends the meter's reading if it is new (one the line cannot carry, not
+  /// a finite number, is counted dropped). Never blocks or allocates.
   void update(double now) noexcept override;
 
   const StreamStats& streamStats() const noexcept { return output_.stats(); }
-  const ByteTransport& wire() const noexcept { return *wire_; }
-  /// Readings the line format could not encode (not finite, too long).
-  std::uint64_t unencoded() const noexcept { return unencoded_; }
 
  private:
   const CpLineFormat format_;
@@ -43,7 +41,6 @@ class CpMeterEmulator final : public EmulatedDevice {
   std::unique_ptr<ByteTransport> wire_;
   StreamOutput output_;
   std::uint64_t sequence_ = 0;
-  std::uint64_t unencoded_ = 0;
 };
 
 }  // namespace uvms::drivers::emulators

@@ -42,11 +42,12 @@ class NavSensorEmulator final : public EmulatedDevice {
   /// Queues the bytes of a sample measured at `measurement_time` [s].
   /// Allocation-free.
   void queue(const EncodedNavSample& sample, double measurement_time) noexcept;
+  /// Counts a sample that could not be encoded as dropped.
+  void countUnencoded() noexcept { output_.countDropped(0); }
   /// Writes what is due at `now` [s]. Never blocks or allocates.
   void update(double now) noexcept override;
 
   const StreamStats& streamStats() const noexcept { return output_.stats(); }
-  const ByteTransport& wire() const noexcept { return *wire_; }
 
  private:
   const NavStream stream_;

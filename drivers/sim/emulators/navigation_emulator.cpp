@@ -11,12 +11,13 @@ void NavigationEmulator::connect(NavSensorEmulator& port) noexcept {
   ports_[static_cast<std::size_t>(port.stream())] = &port;
 }
 
-void NavigationEmulator::route(double measurement_time, bool encoded) noexcept {
-  if (!encoded) {
-    ++unencoded_;
-    return;
+void NavigationEmulator::route(NavSensorEmulator& port, double measurement_time,
+                               bool encoded) noexcept {
+  if (encoded) {
+    port.queue(encoded_, measurement_time);
+  } else {
+    port.countUnencoded();
   }
-  ports_[static_cast<std::size_t>(encoded_.stream)]->queue(encoded_, measurement_time);
 }
 
 void NavigationEmulator::poll(double now) noexcept {
@@ -28,20 +29,21 @@ void NavigationEmulator::poll(double now) noexcept {
     if (const auto* attitude = std::get_if<navigation::AttitudeSample>(&sample)) {
       attitude_ = *attitude;
     }
-    const NavSensorEmulator* port = ports_[static_cast<std::size_t>(navStreamOf(sample))];
+    NavSensorEmulator* port = ports_[static_cast<std::size_t>(navStreamOf(sample))];
     if (port == nullptr) {
       ++unrouted_;
       continue;
     }
     const double stamp = navigation::stampOf(sample);
-    route(stamp, encoder_.encodeAiding(stamp + port->latency(), sample, encoded_));
+    route(*port, stamp, encoder_.encodeAiding(stamp + port->latency(), sample, encoded_));
   }
+  NavSensorEmulator* imu = ports_[static_cast<std::size_t>(NavStream::kImu)];
   for (std::size_t i = 0; i < imu_.size(); ++i) {
-    if (ports_[static_cast<std::size_t>(NavStream::kImu)] == nullptr) {
+    if (imu == nullptr) {
       ++unrouted_;
       continue;
     }
-    route(imu_[i].stamp, encoder_.encodeImu(imu_[i], attitude_, encoded_));
+    route(*imu, imu_[i].stamp, encoder_.encodeImu(imu_[i], attitude_, encoded_));
   }
 }
 

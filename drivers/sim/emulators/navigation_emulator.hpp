@@ -8,7 +8,8 @@
 // and queues it on its sensor's NavSensorEmulator, which sends it at its
 // measurement time plus the sensor's latency. An IMU line carries the
 // newest attitude polled with it (the INS measures both at once). Samples
-// of a stream without a wire, or that cannot be encoded, are counted.
+// of a stream without a wire are counted here, those that cannot be encoded
+// as dropped on their wire.
 
 #include <array>
 #include <cstdint>
@@ -36,11 +37,9 @@ class NavigationEmulator {
 
   /// Samples of a stream with no wire connected.
   std::uint64_t unrouted() const noexcept { return unrouted_; }
-  /// Samples the encoder refused (a fix without a configured GPS).
-  std::uint64_t unencoded() const noexcept { return unencoded_; }
 
  private:
-  void route(double measurement_time, bool encoded) noexcept;
+  void route(NavSensorEmulator& port, double measurement_time, bool encoded) noexcept;
 
   NavigationSensors& sensors_;
   NavSampleEncoder encoder_;
@@ -50,7 +49,6 @@ class NavigationEmulator {
   navigation::AttitudeSample attitude_;
   EncodedNavSample encoded_;
   std::uint64_t unrouted_ = 0;
-  std::uint64_t unencoded_ = 0;
 };
 
 }  // namespace uvms::drivers::emulators

@@ -29,10 +29,12 @@ struct StreamMessage {
 
 /// What a stream put on its wire, and what it lost.
 struct StreamStats {
-  std::uint64_t samples = 0;        ///< messages written whole
-  std::uint64_t bytes = 0;          ///< their bytes
-  std::uint64_t dropped = 0;        ///< messages lost: the wire or a queue was full
-  std::uint64_t dropped_bytes = 0;  ///< their bytes
+  std::uint64_t samples = 0;  ///< messages written whole
+  std::uint64_t bytes = 0;    ///< their bytes
+  /// Messages lost: the wire or a queue was full, or the sample could not
+  /// be encoded (a reading that is not a finite number).
+  std::uint64_t dropped = 0;
+  std::uint64_t dropped_bytes = 0;  ///< their bytes (none for one never encoded)
 };
 
 /// A talking device's messages through its faults onto its wire.
@@ -51,12 +53,11 @@ class StreamOutput {
   void send(const StreamMessage& message, double now) noexcept;
   /// Writes the delayed messages whose time has come at `now` [s].
   void release(double now) noexcept;
-  /// Counts a message lost before it reached the output (a full queue).
+  /// Counts a message lost before it reached the output (a full queue, a
+  /// sample that could not be encoded: 0 bytes).
   void countDropped(std::size_t bytes) noexcept;
 
   const StreamStats& stats() const noexcept { return stats_; }
-  ByteTransport& wire() noexcept { return wire_; }
-  const ByteTransport& wire() const noexcept { return wire_; }
 
  private:
   void write(const StreamMessage& message) noexcept;

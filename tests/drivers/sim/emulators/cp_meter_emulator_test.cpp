@@ -5,6 +5,7 @@
 
 #include "drivers/sim/emulators/cp_meter_emulator.hpp"
 
+#include <limits>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -79,6 +80,14 @@ TEST_F(CpMeterEmulatorTest, EachNewReadingIsOneLineTheDriverReadsBack) {
   EXPECT_DOUBLE_EQ(driver_->reading().potential, -1.0457);  // the line's 4 decimals
   EXPECT_EQ(driver_->stats().wrong_layout + driver_->stats().bad_value, 0U);
   EXPECT_EQ(driver_->health().state, DeviceState::kOk);
+}
+
+TEST_F(CpMeterEmulatorTest, AReadingTheLineCannotCarryIsCountedDropped) {
+  meter_.show(0.1, std::numeric_limits<double>::quiet_NaN());
+  tick(0.1);
+  EXPECT_EQ(emulator_->streamStats().dropped, 1U);
+  EXPECT_EQ(emulator_->streamStats().samples, 0U);
+  EXPECT_EQ(emulator_port_->stats().bytes_written, 0U);
 }
 
 TEST_F(CpMeterEmulatorTest, ACorruptLineFailsTheDriversChecksum) {
