@@ -93,8 +93,8 @@ fi
 # whenever another process holds both cores. Said, not silently chosen.
 realtime=()
 if chrt -f "${RT_PRIORITY}" true 2> /dev/null; then
-  realtime=(--realtime --rt-priority "${RT_PRIORITY}")
-  echo "run_hil.sh: the control thread runs SCHED_FIFO ${RT_PRIORITY}"
+  realtime=(--realtime --rt-priority "${RT_PRIORITY}" --rt-lock-memory)
+  echo "run_hil.sh: the control thread runs SCHED_FIFO ${RT_PRIORITY}, the process mlockall(2)ed"
 else
   echo "run_hil.sh: SCHED_FIFO is not permitted here: the control thread is time-shared" >&2
 fi

@@ -48,7 +48,10 @@ double PeriodicTimer::waitNextTick() noexcept {
   const double deadline = release(next);
   if (now > deadline) {
     ++overruns_;
-    worst_lateness_ = std::max(worst_lateness_, now - deadline);
+    if (now - deadline > worst_lateness_) {
+      worst_lateness_ = now - deadline;
+      worst_lateness_deadline_ = deadline;
+    }
     // The first release at or after now; at least the one after the missed deadline.
     const auto first_not_passed = static_cast<std::int64_t>(std::ceil((now - origin_) / period_));
     next = std::max(index_ + 2, first_not_passed);

@@ -72,6 +72,9 @@ class PeriodicTimer {
   std::uint64_t skippedReleases() const noexcept { return skipped_; }
   /// Largest time by which a tick's work passed its deadline [s] (0: none).
   double worstLateness() const noexcept { return worst_lateness_; }
+  /// The deadline [s] (a release time) that the worst overrun missed, or a
+  /// negative value if none: when it happened, to explain it.
+  double worstLatenessDeadline() const noexcept { return worst_lateness_deadline_; }
   /// Largest delay between a release's nominal time and the sleeper's return
   /// [s]: the scheduling latency of the thread (what SCHED_FIFO reduces).
   double worstWakeupLatency() const noexcept { return worst_wakeup_latency_; }
@@ -88,6 +91,7 @@ class PeriodicTimer {
   std::uint64_t overruns_ = 0;
   std::uint64_t skipped_ = 0;
   double worst_lateness_ = 0.0;
+  double worst_lateness_deadline_ = -1.0;
   double worst_wakeup_latency_ = 0.0;
 };
 

@@ -375,6 +375,7 @@ int run(int argc, char** argv) {
   if (timer) {
     summary.overruns = static_cast<long>(timer->overruns());
     summary.worst_lateness = timer->worstLateness();
+    summary.worst_lateness_at = timer->worstLatenessDeadline();
     summary.worst_wakeup_latency = timer->worstWakeupLatency();
   }
   if (publisher.publishMissionEvent(

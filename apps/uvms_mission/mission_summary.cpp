@@ -149,6 +149,7 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
   json.endObject();
   json.key("overruns").value(static_cast<double>(s.overruns));
   json.key("worst_lateness").value(s.worst_lateness);
+  json.key("worst_lateness_at").value(s.worst_lateness_at);
   json.key("worst_wakeup_latency").value(s.worst_wakeup_latency);
   json.key("links").beginArray();
   for (const LinkRecord& link : s.links) {
@@ -267,7 +268,8 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
   out << std::setprecision(1) << "control tick CPU time: median " << s.tick_cpu_median * 1e6
       << " us, p99 " << s.tick_cpu_p99 * 1e6 << " us, max " << s.tick_cpu_max * 1e6 << " us\n";
   if (s.overruns > 0 || s.worst_lateness > 0.0) {
-    out << "overruns: " << s.overruns << ", worst lateness " << s.worst_lateness * 1e3 << " ms\n";
+    out << "overruns: " << s.overruns << ", worst lateness " << s.worst_lateness * 1e3
+        << " ms (deadline at " << s.worst_lateness_at << " s)\n";
   }
   for (const LinkRecord& link : s.links) {
     out << "link " << link.name << " (" << link.wire << "): " << link.packets << " packets, "

@@ -186,6 +186,8 @@ struct MissionSummary {
   NavigationErrorRecord navigation;
   long overruns = 0;            ///< control-period overruns (vehicle clock)
   double worst_lateness = 0.0;  ///< [s]
+  /// [s] mission time of the deadline the worst overrun missed (-1: none)
+  double worst_lateness_at = -1.0;
   /// [s] largest delay from a release to the control thread's wake-up
   double worst_wakeup_latency = 0.0;
   std::vector<LinkRecord> links;  ///< the vehicle mode's devices (empty on the simulator)

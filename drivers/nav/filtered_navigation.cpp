@@ -9,6 +9,18 @@ constexpr int kPositionNorth = 0;
 constexpr int kPositionEast = 1;
 constexpr int kAttitudeDown = 8;  // dtheta about NED z: the heading error
 
+// Health reasons are static strings (DeviceHealth::reason): one per source,
+// in navigation::Aiding order, so that the pre-start gate names it.
+constexpr const char* kRequiredSourceMissing[] = {
+    "the required attitude source has delivered no accepted sample yet",
+    "the required heading source has delivered no accepted sample yet",
+    "the required dvl source has delivered no accepted sample yet",
+    "the required depth source has delivered no accepted sample yet",
+    "the required position source has delivered no accepted sample yet",
+};
+static_assert(sizeof(kRequiredSourceMissing) / sizeof(kRequiredSourceMissing[0]) ==
+              navigation::kAidingCount);
+
 }  // namespace
 
 FilteredNavigationConfig FilteredNavigationConfig::fromConfig(const ConfigNode& node) {
@@ -115,7 +127,7 @@ void FilteredNavigation::updateHealth(double now) noexcept {
     for (int a = 0; a < navigation::kAidingCount; ++a) {
       if (config_.required[static_cast<std::size_t>(a)] &&
           !std::isfinite(status.last_accepted[static_cast<std::size_t>(a)])) {
-        problem = "a required aiding source has delivered no accepted sample yet";
+        problem = kRequiredSourceMissing[a];
       }
     }
   }

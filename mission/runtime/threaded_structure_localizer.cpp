@@ -63,12 +63,14 @@ void ThreadedStructureLocalizer::start(double now) {
   }
   wake_.notify_all();
   start_time_ = now;
-  progress_ = Progress::kRunning;
-  fix_ = StructureFix{};
-  frames_processed_ = 0;
-  markers_.clear();
-  fits_attempted_ = 0;
-  fit_ = CylinderFit{};
+  // In place: CpProbe holds a reference to the fit.
+  latest_.generation = requested_;
+  latest_.progress = Progress::kRunning;
+  latest_.fix = StructureFix{};
+  latest_.frames_processed = 0;
+  latest_.markers.clear();
+  latest_.fits_attempted = 0;
+  latest_.fit = CylinderFit{};
 }
 
 Progress ThreadedStructureLocalizer::poll(double now, StructureFix& fix) {
@@ -79,35 +81,31 @@ Progress ThreadedStructureLocalizer::poll(double now, StructureFix& fix) {
   }
   std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
   if (lock.owns_lock() && !worker_failure_.empty()) {
-    progress_ = Progress::kFailed;
-    fix_ = StructureFix{};
-    fix_.failure = worker_failure_;
+    latest_.progress = Progress::kFailed;
+    latest_.fix = StructureFix{};
+    latest_.fix.failure = worker_failure_;
   } else if (lock.owns_lock() && mailbox_ && mailbox_->generation == requested_) {
-    Result result = std::move(*mailbox_);
+    latest_ = std::move(*mailbox_);
     mailbox_.reset();
+  }
+  if (lock.owns_lock()) {
     lock.unlock();
-    progress_ = result.progress;
-    fix_ = std::move(result.fix);
-    frames_processed_ = result.frames_processed;
-    markers_ = std::move(result.markers);
-    fits_attempted_ = result.fits_attempted;
-    fit_ = std::move(result.fit);
   }
   // The worker decides at its frames; with no frame (a camera that went
   // silent blocks the worker in its grab) it cannot, and the tree must not
   // wait forever: past the collection's limit and the grace, it fails here.
-  if (progress_ == Progress::kRunning && now - start_time_ > deadline_) {
-    progress_ = Progress::kFailed;
-    fix_ = StructureFix{};
-    fix_.failure = "no answer from the vision worker " + std::to_string(now - start_time_) +
-                   " s after the start (" + std::to_string(frames_processed_) +
-                   " frames processed, " + std::to_string(failed_grabs_.load()) +
-                   " failed grabs): the camera is silent or too slow";
+  if (latest_.progress == Progress::kRunning && now - start_time_ > deadline_) {
+    latest_.progress = Progress::kFailed;
+    latest_.fix = StructureFix{};
+    latest_.fix.failure = "no answer from the vision worker " + std::to_string(now - start_time_) +
+                          " s after the start (" + std::to_string(latest_.frames_processed) +
+                          " frames processed, " + std::to_string(failed_grabs_.load()) +
+                          " failed grabs): the camera is silent or too slow";
   }
-  if (progress_ != Progress::kRunning) {
-    fix = fix_;
+  if (latest_.progress != Progress::kRunning) {
+    fix = latest_.fix;
   }
-  return progress_;
+  return latest_.progress;
 }
 
 void ThreadedStructureLocalizer::run() noexcept {

@@ -81,10 +81,12 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
   Progress poll(double now, StructureFix& fix) override;
 
   // LocalizerObservations (the copies taken by poll())
-  std::uint64_t framesProcessed() const noexcept override { return frames_processed_; }
-  const std::vector<DetectedMarker>& latestMarkers() const noexcept override { return markers_; }
-  std::uint64_t fitsAttempted() const noexcept override { return fits_attempted_; }
-  const CylinderFit& latestFit() const noexcept override { return fit_; }
+  std::uint64_t framesProcessed() const noexcept override { return latest_.frames_processed; }
+  const std::vector<DetectedMarker>& latestMarkers() const noexcept override {
+    return latest_.markers;
+  }
+  std::uint64_t fitsAttempted() const noexcept override { return latest_.fits_attempted; }
+  const CylinderFit& latestFit() const noexcept override { return latest_.fit; }
 
   /// Poses the queue could not take, and poses the worker's history refused
   /// (not finite, not a rotation, not after the previous one).
@@ -139,15 +141,10 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
   std::optional<Result> mailbox_;   // guarded by mutex_
   std::string worker_failure_;      // guarded by mutex_: why the worker ended early
 
-  // Control-thread state.
+  // Control-thread state: the latest answer taken from the mailbox.
   std::uint64_t requested_ = 0;
   double start_time_ = 0.0;
-  Progress progress_ = Progress::kFailed;
-  StructureFix fix_;
-  std::uint64_t frames_processed_ = 0;
-  std::vector<DetectedMarker> markers_;
-  std::uint64_t fits_attempted_ = 0;
-  CylinderFit fit_;
+  Result latest_;
 
   std::atomic<std::uint64_t> dropped_poses_{0};
   std::atomic<std::uint64_t> refused_poses_{0};

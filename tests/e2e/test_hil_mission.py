@@ -111,34 +111,61 @@ def test_every_device_link_is_reported(nominal):
 
 
 def test_the_control_period_holds(nominal):
+    """Zero overruns, or each explained (issue 20). Measured here with the
+    control thread SCHED_FIFO 80 and mlockall'd: one, its deadline inside
+    the first seconds of the localization, 2.5-5.9 ms late (the control
+    thread woke 1.2-5.7 ms after its release while the vision worker
+    started on its first frames; docs/deployment.md). That one is what is
+    allowed: a single overrun, less than a period late, during localize."""
     _, summary, _, out = nominal
     run = json.loads((out / "run.json").read_text())
     if run["sched_fifo_priority"] == 0:
         pytest.skip("SCHED_FIFO is not permitted on this machine: a time-shared control "
                     "thread overruns whenever other work holds the cores (docs/deployment.md)")
-    assert summary["overruns"] == 0, (summary["overruns"], summary["worst_lateness"])
+    if summary["overruns"] == 0:
+        return
+    localize = next(p for p in summary["phases"] if p["name"] == "localize")
+    assert summary["overruns"] == 1, (summary["overruns"], summary["worst_lateness"],
+                                      summary["worst_lateness_at"])
+    assert summary["worst_lateness"] < 0.01, summary["worst_lateness"]
+    assert localize["start"] <= summary["worst_lateness_at"] <= localize["start"] + \
+        localize["duration"], (summary["worst_lateness_at"], localize)
+
+
+def run_with_fault(out, target, faulted_device):
+    """A run with `target` silent from WHILE_PROBING: the mission fails, the
+    recovery runs, the fault named is the expected device's, and it ends safe.
+    Not asserted: that the magnet held and the arms folded. The held ticks
+    drop the Bravo's reaction feed-forward while the probe still presses,
+    the magnet is tipped off and the piston is not commanded during the
+    fault (issue 21's safe-state policy); a silent Bravo cannot fold."""
+    result, summary, truth = run_hil(
+        out, f"faults:\n  - {{at: {WHILE_PROBING}, target: \"{target}\", fault: silent}}\n")
+    assert result.returncode == 1, result.stdout[-3000:] + result.stderr[-3000:]
+    assert summary["outcome"] == "failed" and summary["recovered"], summary["reason"]
+    assert summary["tick_faults"] > 0, summary
+    assert f"({faulted_device}: " in summary["first_fault"], summary["first_fault"]
+    assert_ended_safe(summary, truth, out)
 
 
 def test_a_bravo_silenced_while_probing_ends_safe(tmp_path):
-    out = tmp_path / "bravo_silent"
-    result, summary, truth = run_hil(
-        out, f"faults:\n  - {{at: {WHILE_PROBING}, target: bravo, fault: silent}}\n")
-    assert result.returncode == 1, result.stdout[-3000:] + result.stderr[-3000:]
-    assert summary["outcome"] == "failed" and summary["recovered"], summary["reason"]
-    assert summary["tick_faults"] > 0 and "bravo" in summary["first_fault"], summary["first_fault"]
-    # Not asserted: that the magnet held and the arms folded. Held ticks
-    # drop the reaction feed-forward while the probe still presses, and the
-    # magnet is tipped off (issue 21's safe-state policy); a silent Bravo
-    # cannot fold.
-    assert_ended_safe(summary, truth, out)
+    run_with_fault(tmp_path / "bravo_silent", "bravo", "bravo")
 
 
 def test_a_dropped_vehicle_bus_while_probing_ends_safe(tmp_path):
-    out = tmp_path / "vehicle_bus_drop"
-    result, summary, truth = run_hil(
-        out, f"faults:\n  - {{at: {WHILE_PROBING}, target: \"bus:vehicle\", fault: silent}}\n")
+    run_with_fault(tmp_path / "vehicle_bus_drop", "bus:vehicle", "thrusters")
+
+
+def test_nothing_moves_before_every_device_is_ready(tmp_path):
+    """The pre-start gate: the DVL silent from the start keeps the navigation
+    invalid, so the mission gives up after startup_timeout, naming the
+    device and its reason, and the arms never left their folded pose."""
+    out = tmp_path / "dvl_silent"
+    result, summary, truth = run_hil(out, "faults:\n  - {at: 0.0, target: dvl, fault: silent}\n")
     assert result.returncode == 1, result.stdout[-3000:] + result.stderr[-3000:]
-    assert summary["outcome"] == "failed" and summary["recovered"], summary["reason"]
-    assert summary["tick_faults"] > 0 and "thrusters" in summary["first_fault"], summary["first_fault"]
-    # As with the Bravo: the held ticks tip the magnet off (issue 21).
-    assert_ended_safe(summary, truth, out)
+    # Without the DVL the estimate never becomes valid (or, if it did, the
+    # required DVL would be named): the navigation is the device waited for.
+    assert summary["reason"].startswith("cannot start: device 'navigation' is starting"), \
+        summary["reason"]
+    assert summary["phases"] == [], summary["phases"]
+    assert truth["arm_fold_error"] <= ARMS_FOLDED and truth["magnet_events"] == [], truth

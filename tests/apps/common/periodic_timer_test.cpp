@@ -71,6 +71,7 @@ TEST(PeriodicTimer, OnTimeTicksFollowTheGridFromTheFirstCall) {
   EXPECT_EQ(timer.overruns(), 0u);
   EXPECT_EQ(timer.skippedReleases(), 0u);
   EXPECT_EQ(timer.worstLateness(), 0.0);
+  EXPECT_LT(timer.worstLatenessDeadline(), 0.0);
   EXPECT_EQ(timer.worstWakeupLatency(), 0.0);
 }
 
@@ -100,6 +101,7 @@ TEST(PeriodicTimer, OneOverrunSkipsTheMissedReleaseAndRecordsItsLateness) {
   EXPECT_EQ(timer.overruns(), 1u);
   EXPECT_EQ(timer.skippedReleases(), 1u);
   EXPECT_EQ(timer.worstLateness(), 0.0625);
+  EXPECT_EQ(timer.worstLatenessDeadline(), 0.5);
   clock.advance(0.125);
   EXPECT_EQ(timer.waitNextTick(), 1.0);
   EXPECT_EQ(timer.ticks(), 4u);
@@ -118,6 +120,7 @@ TEST(PeriodicTimer, ALongStallSkipsEveryPassedReleaseWithoutBursting) {
   EXPECT_EQ(timer.overruns(), 1u);
   EXPECT_EQ(timer.skippedReleases(), 4u);
   EXPECT_EQ(timer.worstLateness(), 0.8125);
+  EXPECT_EQ(timer.worstLatenessDeadline(), 0.25);
   // A shorter overrun: until 1.625, deadline 1.5 (lateness 0.125, below the
   // worst), 1.5 skipped, next 1.75.
   clock.advance(0.375);
@@ -125,6 +128,7 @@ TEST(PeriodicTimer, ALongStallSkipsEveryPassedReleaseWithoutBursting) {
   EXPECT_EQ(timer.overruns(), 2u);
   EXPECT_EQ(timer.skippedReleases(), 5u);
   EXPECT_EQ(timer.worstLateness(), 0.8125);
+  EXPECT_EQ(timer.worstLatenessDeadline(), 0.25);  // still the worst one's
   EXPECT_EQ(timer.ticks(), 3u);
 }
 

@@ -86,14 +86,14 @@ TEST_F(Fixture, OfflineUntilStartedThenOkOnceValidWithEveryRequiredSource) {
 }
 
 // The depth is required at start (navigation.yaml device.require): without
-// it the device stays starting, saying why, however valid the rest is.
+// it the device stays starting, naming it, however valid the rest is.
 TEST_F(Fixture, StaysStartingWithoutARequiredSource) {
   sensors.depth_on = false;
   navigation.start(now);
   tick(100);
   EXPECT_EQ(navigation.health().state, DeviceState::kStarting);
-  EXPECT_NE(std::string(navigation.health().reason).find("required aiding source"),
-            std::string::npos);
+  EXPECT_STREQ(navigation.health().reason,
+               "the required depth source has delivered no accepted sample yet");
   EXPECT_TRUE(navigation.estimate().status.valid);
   sensors.depth_on = true;
   tick();
