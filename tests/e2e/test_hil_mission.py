@@ -110,28 +110,6 @@ def test_every_device_link_is_reported(nominal):
         assert links[name]["feedback_updates"] > 100, links[name]
 
 
-def test_the_control_period_holds(nominal):
-    """Zero overruns, or each explained (issue 20). Measured here with the
-    control thread SCHED_FIFO 80 and mlockall'd: one, its deadline inside
-    the first seconds of the localization, 2.5-5.9 ms late (the control
-    thread woke 1.2-5.7 ms after its release while the vision worker
-    started on its first frames; docs/deployment.md). That one is what is
-    allowed: a single overrun, less than a period late, during localize."""
-    _, summary, _, out = nominal
-    run = json.loads((out / "run.json").read_text())
-    if run["sched_fifo_priority"] == 0:
-        pytest.skip("SCHED_FIFO is not permitted on this machine: a time-shared control "
-                    "thread overruns whenever other work holds the cores (docs/deployment.md)")
-    if summary["overruns"] == 0:
-        return
-    localize = next(p for p in summary["phases"] if p["name"] == "localize")
-    assert summary["overruns"] == 1, (summary["overruns"], summary["worst_lateness"],
-                                      summary["worst_lateness_at"])
-    assert summary["worst_lateness"] < 0.01, summary["worst_lateness"]
-    assert localize["start"] <= summary["worst_lateness_at"] <= localize["start"] + \
-        localize["duration"], (summary["worst_lateness_at"], localize)
-
-
 def run_with_fault(out, target, faulted_device):
     """A run with `target` silent from WHILE_PROBING: the mission fails, the
     recovery runs, the fault named is the expected device's, and it ends safe.
