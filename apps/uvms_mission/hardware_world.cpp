@@ -49,6 +49,26 @@ double counter(const drivers::NavCounters& counters, const std::string& name) {
   return 0.0;
 }
 
+/// The count of samples the stream's driver delivered (null: not configured).
+const std::uint64_t* deliveredSamples(const drivers::NavSensorSuite& sensors,
+                                      drivers::NavStream stream) {
+  switch (stream) {
+    case drivers::NavStream::kImu:
+      return sensors.imu() != nullptr ? &sensors.imu()->stats().samples : nullptr;
+    case drivers::NavStream::kDvl:
+      return sensors.dvl() != nullptr ? &sensors.dvl()->stats().samples : nullptr;
+    case drivers::NavStream::kAhrs:
+      return sensors.ahrs() != nullptr ? &sensors.ahrs()->stats().samples : nullptr;
+    case drivers::NavStream::kGps:
+      return sensors.gps() != nullptr ? &sensors.gps()->stats().samples : nullptr;
+    case drivers::NavStream::kDepth:
+      return sensors.depth() != nullptr ? &sensors.depth()->stats().samples : nullptr;
+    case drivers::NavStream::kCount:
+      break;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 HardwareWorld::HardwareWorld(const ConfigNode& hardware, const mission::RuntimeConfig& config,
@@ -80,16 +100,10 @@ void HardwareWorld::observe(mission::MissionLoop& loop, const mission::VehicleRu
   for (const drivers::Device* device : hw_.devices()) {
     sources.push_back({device->name(), device, nullptr});
   }
-  if (const auto* imu = sensors_.imu()) {
-    sources.push_back({"imu", nullptr, &imu->stats().samples});
-  }
-  if (const auto* dvl = sensors_.dvl()) {
-    sources.push_back({"dvl", nullptr, &dvl->stats().samples});
-  }
-  for (const auto& [name, driver] :
-       {std::pair{"ahrs", sensors_.ahrs()}, {"gps", sensors_.gps()}, {"depth", sensors_.depth()}}) {
-    if (driver != nullptr) {
-      sources.push_back({name, nullptr, &driver->stats().samples});
+  for (int i = 0; i < drivers::kNavStreamCount; ++i) {
+    const auto stream = static_cast<drivers::NavStream>(i);
+    if (const std::uint64_t* samples = deliveredSamples(sensors_, stream)) {
+      sources.push_back({drivers::navStreamName(stream), nullptr, samples});
     }
   }
   links_ = std::make_unique<LinkMonitor>(std::move(sources));
@@ -151,19 +165,11 @@ void HardwareWorld::fillLinkCounters(std::vector<LinkRecord>& links) const {
       link.wire = std::string(hw_.cp_transport->describe());
       link.packets = static_cast<double>(stats.readings);
       link.rejected = static_cast<double>(stats.wrong_layout + stats.bad_value);
-    } else {
-      for (const auto& [name, stream] : {std::pair{"imu", drivers::NavStream::kImu},
-                                         {"dvl", drivers::NavStream::kDvl},
-                                         {"ahrs", drivers::NavStream::kAhrs},
-                                         {"gps", drivers::NavStream::kGps},
-                                         {"depth", drivers::NavStream::kDepth}}) {
-        if (link.name == name) {
-          const drivers::NavCounters counters = sensors_.counters(stream);
-          link.wire = std::string("navigation sensor ") + name;
-          link.packets = counter(counters, "samples");
-          link.rejected = navigationRejects(counters);
-        }
-      }
+    } else if (drivers::NavStream stream; drivers::parseNavStream(link.name, stream)) {
+      const drivers::NavCounters counters = sensors_.counters(stream);
+      link.wire = "navigation sensor " + link.name;
+      link.packets = counter(counters, "samples");
+      link.rejected = navigationRejects(counters);
     }
   }
 }

@@ -64,13 +64,8 @@ void ThreadedStructureLocalizer::start(double now) {
   wake_.notify_all();
   start_time_ = now;
   // In place: CpProbe holds a reference to the fit.
+  latest_ = Result{};
   latest_.generation = requested_;
-  latest_.progress = Progress::kRunning;
-  latest_.fix = StructureFix{};
-  latest_.frames_processed = 0;
-  latest_.markers.clear();
-  latest_.fits_attempted = 0;
-  latest_.fit = CylinderFit{};
 }
 
 Progress ThreadedStructureLocalizer::poll(double now, StructureFix& fix) {
