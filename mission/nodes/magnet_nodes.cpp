@@ -1,4 +1,4 @@
-// ExtendMagnet, RetractMagnet, MagnetContactDetected.
+// ExtendMagnet, RetractMagnet, MagnetContactDetected, MagnetAttached.
 
 #include <cmath>
 
@@ -64,6 +64,20 @@ class MagnetContactDetected final : public bt::ConditionNode {
   VehicleInterface& vehicle_;
 };
 
+/// Whether the vehicle is on the structure by its own record, so that a
+/// recovery releases only a magnet that holds: a release that waits for a
+/// lost piston while nothing is attached would keep the arms from folding.
+class MagnetAttached final : public bt::ConditionNode {
+ public:
+  MagnetAttached(const bt::NodeConfig& config, MagnetInterface& magnet)
+      : ConditionNode(config), magnet_(magnet) {}
+
+ private:
+  Status check() override { return magnet_.magnetAttached() ? Status::Success : Status::Failure; }
+
+  MagnetInterface& magnet_;
+};
+
 }  // namespace
 
 void registerMagnetNodes(bt::NodeFactory& factory) {
@@ -94,6 +108,13 @@ void registerMagnetNodes(bt::NodeFactory& factory) {
       throw bt::PortValueError("threshold", "must be negative (a deceleration)");
     }
   };
+  factory.registerCondition(
+      "MagnetAttached",
+      "the vehicle is on the structure: anchored by the Docking tree and the piston not yet read "
+      "retracted on a healthy device",
+      {}, [](const bt::NodeConfig& c) {
+        return std::make_unique<MagnetAttached>(c, c.bound<MagnetInterface>());
+      });
 }
 
 }  // namespace uvms::mission

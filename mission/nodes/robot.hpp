@@ -206,6 +206,11 @@ class MagnetInterface {
   virtual double pistonPosition() const = 0;                  ///< [m]
   virtual double pistonRetracted() const = 0;                 ///< [m] lower limit
   virtual double pistonExtended() const = 0;                  ///< [m] upper limit
+  /// The vehicle's own notion of being on the structure: from the Docking
+  /// tree's AnchorPose until the piston reads retracted on a healthy device
+  /// (a piston whose device is not ok counts as not released). What a
+  /// release must undo, and all it needs to undo.
+  virtual bool magnetAttached() const = 0;
 };
 
 /// The devices' latched faults (mission/runtime/device_health_monitor.hpp):

@@ -1,5 +1,6 @@
 #include "mission/runtime/control_pipeline.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "libuvms/kinematics/forward_kinematics.hpp"
@@ -15,9 +16,17 @@ constexpr std::size_t kHealthEventCapacity = 64;
 /// [m] How far above its retracted end the piston may be and still count as
 /// having released the magnet. ESTIMATE: RetractMagnet's own tolerance
 /// (2 mm, mission/nodes/magnet_nodes.cpp) plus the same again for the
-/// position feedback's noise; the simulated magnet lets go after a few
-/// millimetres of retraction (girona1000_plant.yaml, magnet.release_travel).
+/// position feedback's noise.
 constexpr double kPistonReleasedMargin = 0.004;
+/// [m] How far behind its position at anchoring the piston must have been
+/// read (on a healthy device) for the magnet to be off the steel. The
+/// housing's rim rests on the steel, so the face's gap is at least the
+/// retraction; a neodymium magnet's pull about halves per 0.5 mm of gap
+/// ([SM] in apps/config/sim/default_scenario.yaml, magnet), so at 5 mm it is
+/// about 2^-10 of its contact pull: nothing holds. ESTIMATE. It lets a
+/// recovery tell that an undocking whose piston was lost half-way had
+/// released already.
+constexpr double kMagnetReleaseGap = 0.005;
 
 std::vector<const drivers::Device*> watched(const VehicleDevices& devices) {
   const std::vector<drivers::Device*> all = devices.all();
@@ -276,6 +285,9 @@ void ControlPipeline::setAnchored(bool anchored) noexcept {
   if (anchored && !state_.anchored) {
     state_.kinematic_pose = state_.sensed.vehicle_pose;
     state_.attached = true;
+    piston_released_ =
+        std::max(joint_control_.pistonJoint().lower + kPistonReleasedMargin,
+                 state_.sensed.q[joint_control_.pistonQ()] - kMagnetReleaseGap);
   }
   state_.anchored = anchored;
 }

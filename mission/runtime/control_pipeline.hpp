@@ -53,8 +53,9 @@ struct TickState {
   Eigen::Isometry3d kinematic_pose = Eigen::Isometry3d::Identity();
   bool anchored = false;
   /// Docked (anchoring began) and the magnet not released since: the piston
-  /// has not been back at its retracted end (an unknown piston counts as
-  /// not released).
+  /// has not been read, on a healthy device, 5 mm behind where it was at
+  /// anchoring or at its retracted end (an unknown piston counts as not
+  /// released).
   bool attached = false;
   /// A device fault is latched: this tick was a faulted tick.
   bool faulted = false;
@@ -140,7 +141,8 @@ class ControlPipeline {
   /// the health index of the joint device driving it.
   int thrusters_ = -1, ft_ = -1, navigation_ = -1, probe_arm_ = -1;
   std::vector<int> q_health_;
-  /// [m] the piston at or below this has released the magnet.
+  /// [m] the piston at or below this has released the magnet (set at
+  /// anchoring).
   double piston_released_ = 0.0;
   Wrench last_feedforward_ = Wrench::Zero();  ///< of the last tick before a fault
   bool touching_at_fault_ = false;

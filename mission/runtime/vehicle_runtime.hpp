@@ -82,6 +82,7 @@ class VehicleRuntime final : public TaskInterface,
   double pistonPosition() const override;
   double pistonRetracted() const override;
   double pistonExtended() const override;
+  bool magnetAttached() const override { return state().attached; }
   // LocalizationInterface
   void startLocalization() override;
   Progress localizationProgress() override;

@@ -128,14 +128,20 @@ trees:
                 - type: FollowManipulatorTrajectory
                   name: withdraw_probe
                   ports: {arm: bravo, trajectory: bravo_fold, timeout: 90, slow_start: true}
-        - type: RetryUntilSuccessful
+        # Only a magnet that holds is released: free-swimming (nothing
+        # attached, or released already) the recovery goes on at once, even
+        # with the piston's device lost.
+        - type: Fallback
           name: release_magnet
-          ports: {num_attempts: 3}
           children:
-            - type: Sequence
+            - {type: Inverter, children: [{type: MagnetAttached}]}
+            - type: RetryUntilSuccessful
+              ports: {num_attempts: 3}
               children:
-                - {type: ClearFault, ports: {device: eca_piston, timeout: 10}}
-                - {type: RetractMagnet}
+                - type: Sequence
+                  children:
+                    - {type: ClearFault, ports: {device: eca_piston, timeout: 10}}
+                    - {type: RetractMagnet}
         - {type: ForceSuccess, children: [{type: ClearFault, ports: {device: bravo, timeout: 0.1}}]}
         - {type: ForceSuccess, children: [{type: ClearFault, ports: {device: eca_joint1, timeout: 0.1}}]}
         - {type: ForceSuccess, children: [{type: SubTree, tree: FoldArms}]}

@@ -52,6 +52,7 @@ class FakeRobot final : public TaskInterface,
   std::vector<std::string> cancelled;
 
   double piston = 0.0, piston_command = -1.0;
+  bool attached = false;
   std::array<bool, 6> velocity_dofs{true, true, true, false, false, true};
   bool anchored = false;
   bool trim_held = false;
@@ -155,6 +156,7 @@ class FakeRobot final : public TaskInterface,
   double pistonPosition() const override { return piston; }
   double pistonRetracted() const override { return 0.0; }
   double pistonExtended() const override { return 0.08; }
+  bool magnetAttached() const override { return attached; }
 
   // VehicleInterface
   void setVelocityControlledDofs(const std::array<bool, 6>& dofs) override { velocity_dofs = dofs; }

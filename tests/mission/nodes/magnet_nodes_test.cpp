@@ -46,5 +46,14 @@ TEST(MagnetContactDetected, APositiveThresholdIsRejectedAtLoad) {
   }
 }
 
+TEST(MagnetAttached, FollowsTheVehiclesOwnRecordOfBeingOnTheStructure) {
+  Harness h(singleNodeTree("{type: MagnetAttached}"));
+  EXPECT_EQ(h.tick(), Status::Failure);
+  h.robot.attached = true;
+  EXPECT_EQ(h.tick(), Status::Success);
+  h.robot.attached = false;
+  EXPECT_EQ(h.tick(), Status::Failure);
+}
+
 }  // namespace
 }  // namespace uvms::mission

@@ -244,6 +244,46 @@ TEST_F(Pipeline, ProbingABravoFaultKeepsTheThrustAndTheLastFeedForwardUntilRelea
   EXPECT_EQ(vehicle.thrusters.setpoints.cwiseAbs().maxCoeff(), 0.0);
 }
 
+// Undocking: the piston is lost half-way in. A reading 5 mm behind its
+// anchored position, taken while its device was healthy, already released
+// the magnet (its gap is that retraction at least), so the recovery need not
+// wait for the lost piston; a reading just short of it, then the loss,
+// leaves the vehicle attached.
+TEST_F(Pipeline, APistonReadFiveMillimetresBehindItsAnchoredPositionHasReleased) {
+  JointControlStage& joints = pipeline.jointControl();
+  const double extended = joints.pistonJoint().upper;
+  ASSERT_TRUE(joints.commandPiston(extended));
+  vehicle.piston.feedback_.position[0] = extended;
+  tick();
+  pipeline.setAnchored(true);
+  pipeline.setAnchored(false);
+  ASSERT_TRUE(pipeline.state().attached);
+  vehicle.piston.feedback_.position[0] = extended - 0.0045;
+  tick();
+  EXPECT_TRUE(pipeline.state().attached);
+  vehicle.piston.feedback_.position[0] = extended - 0.0055;
+  tick();
+  EXPECT_FALSE(pipeline.state().attached);
+  vehicle.piston.health_.state = drivers::DeviceState::kFault;
+  tick();
+  EXPECT_FALSE(pipeline.state().attached);
+}
+
+TEST_F(Pipeline, APistonLostBeforeItWasReadBehindItsGapLeavesTheVehicleAttached) {
+  JointControlStage& joints = pipeline.jointControl();
+  const double extended = joints.pistonJoint().upper;
+  ASSERT_TRUE(joints.commandPiston(extended));
+  vehicle.piston.feedback_.position[0] = extended;
+  tick();
+  pipeline.setAnchored(true);
+  vehicle.piston.feedback_.position[0] = extended - 0.004;
+  tick();
+  vehicle.piston.health_.state = drivers::DeviceState::kFault;
+  vehicle.piston.feedback_.position[0] = joints.pistonJoint().lower;
+  tick();
+  EXPECT_TRUE(pipeline.state().attached);
+}
+
 // A retracted piston's measurement, with its sensor noise, can read a
 // hair below the stroke: the runtime still starts and holds it at the end
 // of the stroke.
