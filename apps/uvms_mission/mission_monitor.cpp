@@ -220,12 +220,14 @@ void MissionMonitor::recordMagnetEvent(double time, std::string type, double ten
   summary_.magnet_events.push_back(std::move(record));
 }
 
-void MissionMonitor::recordHealthEvent(double time, std::string_view device,
+void MissionMonitor::recordHealthEvent(double time, std::string_view device, bool latches,
                                        mission::HealthChange change, drivers::DeviceState state,
                                        std::string_view reason) {
+  // A latched fault stays open until the mission clears it; a watched-only
+  // one until the device reports ok again.
   const auto open = [&]() -> FaultRecord* {
     for (auto it = summary_.faults.rbegin(); it != summary_.faults.rend(); ++it) {
-      if (it->device == device && it->cleared < 0.0) {
+      if (it->device == device && (it->latched ? it->cleared < 0.0 : it->recovered < 0.0)) {
         return &*it;
       }
     }
@@ -234,18 +236,25 @@ void MissionMonitor::recordHealthEvent(double time, std::string_view device,
   const std::string name(device);
   switch (change) {
     case mission::HealthChange::kLatched:
-      summary_.faults.push_back({name, std::string(reason), time, phase_, -1.0, -1.0});
+      summary_.faults.push_back({name, std::string(reason), time, phase_, -1.0, -1.0, true});
       emit(time, MissionEventKind::kError,
            "device fault latched: " + name + ": " + std::string(reason));
       break;
-    case mission::HealthChange::kReported:
-      if (FaultRecord* fault = open();
-          fault != nullptr && state == drivers::DeviceState::kOk && fault->recovered < 0.0) {
+    case mission::HealthChange::kReported: {
+      FaultRecord* fault = open();
+      if (!latches && state == drivers::DeviceState::kFault && fault == nullptr) {
+        summary_.faults.push_back({name, std::string(reason), time, phase_, -1.0, -1.0, false});
+        emit(time, MissionEventKind::kWarning,
+             "device fault (watched, not latched): " + name + ": " + std::string(reason));
+      } else if (fault != nullptr && state == drivers::DeviceState::kOk &&
+                 fault->recovered < 0.0) {
         fault->recovered = time;
         emit(time, MissionEventKind::kWarning,
-             "device " + name + " reports ok again; its fault stays latched");
+             "device " + name + " reports ok again" +
+                 (fault->latched ? "; its fault stays latched" : ""));
       }
       break;
+    }
     case mission::HealthChange::kCleared:
       if (FaultRecord* fault = open(); fault != nullptr) {
         fault->cleared = time;

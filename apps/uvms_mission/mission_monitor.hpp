@@ -58,9 +58,13 @@ class MissionMonitor final : public bt::Observer {
   void recordCpReading(const mission::CpPointReading& reading, double true_potential);
   /// A change of a device's health (the control tick's DeviceHealthMonitor):
   /// a latch opens a fault record and an error event; the device reporting
-  /// ok again while latched, and the mission's clear, are noted on it.
-  void recordHealthEvent(double time, std::string_view device, mission::HealthChange change,
-                         drivers::DeviceState state, std::string_view reason);
+  /// ok again while latched, and the mission's clear, are noted on it. A
+  /// device that does not latch (`latches` false: watched only) opens its
+  /// record, and a warning, when it reports a fault, and closes it when it
+  /// reports ok again.
+  void recordHealthEvent(double time, std::string_view device, bool latches,
+                         mission::HealthChange change, drivers::DeviceState state,
+                         std::string_view reason);
   /// A magnet attachment or detachment at `time`.
   void recordMagnetEvent(double time, std::string type, double tension, double moment);
   /// [s] the longest CP settling window the monitor can judge the force over

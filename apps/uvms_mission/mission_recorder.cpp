@@ -96,7 +96,8 @@ void MissionRecorder::flushHealthEvents() {
     if (publisher_.publish(event->time, sample) != PublishStatus::kQueued) {
       ++refused_events_;
     }
-    monitor_.recordHealthEvent(event->time, health.name(event->device), event->change, event->state,
+    monitor_.recordHealthEvent(event->time, health.name(event->device),
+                               health.latches(event->device), event->change, event->state,
                                event->reason);
   }
 }

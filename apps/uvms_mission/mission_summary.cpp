@@ -114,6 +114,7 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
     json.key("phase").value(f.phase);
     json.key("recovered").value(f.recovered);
     json.key("cleared").value(f.cleared);
+    json.key("latched").value(f.latched);
     json.endObject();
   }
   json.endArray();
@@ -272,8 +273,12 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
   }
   for (const FaultRecord& f : s.faults) {
     out << "fault: " << f.device << ": " << f.reason << " at " << f.time << " s during " << f.phase;
+    if (!f.latched) {
+      out << " (watched, not latched)";
+    }
     if (f.recovered >= 0.0) {
-      out << "; reported ok again at " << f.recovered << " s (still latched)";
+      out << "; reported ok again at " << f.recovered << " s"
+          << (f.latched ? " (still latched)" : "");
     }
     if (f.cleared >= 0.0) {
       out << "; cleared by the mission at " << f.cleared << " s";

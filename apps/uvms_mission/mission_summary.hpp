@@ -77,11 +77,14 @@ struct MagnetRecord {
 struct FaultRecord {
   std::string device;  ///< Device::name
   std::string reason;  ///< the device's reason, or what failed
-  double time = 0.0;   ///< [s] when it latched
+  double time = 0.0;   ///< [s] when it latched (or, watched only, was reported)
   std::string phase;   ///< the mission phase then
   /// [s] when the device reported ok again (its fault stayed latched); -1: never
   double recovered = -1.0;
   double cleared = -1.0;  ///< [s] when the mission cleared the latch; -1: never
+  /// False for a watched-only device (the CP meter, a navigation sensor, the
+  /// camera): reported, never latched, so `recovered` ends it.
+  bool latched = true;
 };
 
 /// Contacts of one collision body of the vehicle (hull part, arm link) with

@@ -4,6 +4,8 @@
 // (drivers/nav/filtered_navigation.hpp) fusing INS, DVL, pressure and GPS as
 // the Girona1000's cola2 navigator does.
 
+#include <vector>
+
 #include <Eigen/Geometry>
 
 #include "drivers/interfaces/device.hpp"
@@ -30,6 +32,9 @@ struct NavigationSample {
 class NavigationDevice : public Device {
  public:
   virtual const NavigationSample& sample() const noexcept = 0;
+  /// The sensors behind the navigation, each a Device whose health is its
+  /// link's (called at construction time, never in the tick).
+  virtual std::vector<const Device*> sensors() const { return {}; }
 };
 
 }  // namespace uvms::drivers

@@ -28,15 +28,29 @@ constexpr double kPistonReleasedMargin = 0.004;
 /// released already.
 constexpr double kMagnetReleaseGap = 0.005;
 
-std::vector<const drivers::Device*> watched(const VehicleDevices& devices) {
-  const std::vector<drivers::Device*> all = devices.all();
-  return {all.begin(), all.end()};
+/// The devices whose faults latch: all but the CP meter; the monitor numbers
+/// them first, so that indexOf's indices are the monitor's.
+std::vector<const drivers::Device*> latching(const VehicleDevices& devices) {
+  std::vector<const drivers::Device*> latching;
+  for (const drivers::Device* device : devices.all()) {
+    if (device != devices.cp_meter) {
+      latching.push_back(device);
+    }
+  }
+  return latching;
+}
+
+std::vector<const drivers::Device*> watchedOnly(
+    const VehicleDevices& devices, const std::vector<const drivers::Device*>& also_watched) {
+  std::vector<const drivers::Device*> watched = devices.watchedOnly();
+  watched.insert(watched.end(), also_watched.begin(), also_watched.end());
+  return watched;
 }
 
 int indexOf(const VehicleDevices& devices, const drivers::Device* device) {
-  const std::vector<drivers::Device*> all = devices.all();
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    if (all[i] == device) {
+  const std::vector<const drivers::Device*> monitored = latching(devices);
+  for (std::size_t i = 0; i < monitored.size(); ++i) {
+    if (monitored[i] == device) {
       return static_cast<int>(i);
     }
   }
@@ -52,7 +66,8 @@ TickState::TickState(const Model& model, int thrusters)
   sensed.effort = Eigen::VectorXd::Zero(model.nq);
 }
 
-ControlPipeline::ControlPipeline(const RuntimeConfig& config, const VehicleDevices& devices)
+ControlPipeline::ControlPipeline(const RuntimeConfig& config, const VehicleDevices& devices,
+                                 const std::vector<const drivers::Device*>& also_watched)
     : dt_(1.0 / config.control_rate),
       model_(buildModel(config.urdf, config.model)),
       data_(model_),
@@ -62,7 +77,7 @@ ControlPipeline::ControlPipeline(const RuntimeConfig& config, const VehicleDevic
       joint_control_(model_, config),
       vehicle_(config.vehicle_controller, config.thrusters),
       surge_acceleration_(config.contact_filter_cutoff),
-      health_(watched(devices), devices.cp_meter, kHealthEventCapacity),
+      health_(latching(devices), watchedOnly(devices, also_watched), kHealthEventCapacity),
       state_(model_, vehicle_.thrusterCount()) {
   if (bridge_.thrusterCount() != vehicle_.thrusterCount()) {
     throw std::invalid_argument(

@@ -70,8 +70,12 @@ class ControlPipeline {
  public:
   /// Builds the model and every stage from `config` (ConfigError / ModelError
   /// naming the file and key) and wires the devices by joint name
-  /// (std::invalid_argument naming the device). `devices` must outlive it.
-  ControlPipeline(const RuntimeConfig& config, const VehicleDevices& devices);
+  /// (std::invalid_argument naming the device). `also_watched` are devices
+  /// the health monitor watches without latching beside the vehicle's own
+  /// (VehicleDevices::watchedOnly): the camera. They and `devices` must
+  /// outlive it.
+  ControlPipeline(const RuntimeConfig& config, const VehicleDevices& devices,
+                  const std::vector<const drivers::Device*>& also_watched = {});
 
   /// Starts the devices (their start-up errors propagate). The pre-start
   /// gate then calls awaitDevices() every period until it returns null.

@@ -16,21 +16,27 @@ const char* toString(HealthChange change) noexcept {
   return "unknown";
 }
 
-DeviceHealthMonitor::DeviceHealthMonitor(std::vector<const drivers::Device*> devices,
-                                         const drivers::Device* instrument,
+DeviceHealthMonitor::DeviceHealthMonitor(const std::vector<const drivers::Device*>& latching,
+                                         const std::vector<const drivers::Device*>& watched_only,
                                          std::size_t event_capacity)
     : ring_(event_capacity) {
   if (event_capacity == 0) {
     throw std::invalid_argument("DeviceHealthMonitor: the event capacity must be positive");
   }
-  for (const drivers::Device* device : devices) {
+  const auto watch = [this](const drivers::Device* device, bool latches) {
     if (device == nullptr) {
       throw std::invalid_argument("DeviceHealthMonitor: a device is missing (null)");
     }
     Watched watched;
     watched.device = device;
-    watched.instrument = device == instrument;
+    watched.latches = latches;
     devices_.push_back(watched);
+  };
+  for (const drivers::Device* device : latching) {
+    watch(device, true);
+  }
+  for (const drivers::Device* device : watched_only) {
+    watch(device, false);
   }
 }
 
@@ -60,7 +66,7 @@ void DeviceHealthMonitor::update(double now) noexcept {
       watched.reported = health.state;
       emit(now, index, HealthChange::kReported, health.reason);
     }
-    if (armed_ && !watched.instrument && !watched.latched &&
+    if (armed_ && watched.latches && !watched.latched &&
         health.state == drivers::DeviceState::kFault) {
       watched.latched = true;
       watched.latched_reason = health.reason;
@@ -85,6 +91,10 @@ const char* DeviceHealthMonitor::name(int device) const noexcept {
 
 bool DeviceHealthMonitor::latched(int device) const noexcept {
   return devices_[static_cast<std::size_t>(device)].latched;
+}
+
+bool DeviceHealthMonitor::latches(int device) const noexcept {
+  return devices_[static_cast<std::size_t>(device)].latches;
 }
 
 const char* DeviceHealthMonitor::latchedReason(int device) const noexcept {

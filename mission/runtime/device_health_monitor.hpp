@@ -9,9 +9,14 @@
 // a ring preallocated at construction (the tick allocates nothing) and
 // numbered from 0, so a reader after the tick takes those it has not seen.
 //
-// The CP meter is the survey's instrument, not the vehicle's: it is watched
-// and reported like the others but its fault never latches (the CP reading
-// node fails instead, VehicleDevices::cp_meter).
+// Some devices are watched only: reported like the others, never latched.
+// The CP meter is the survey's instrument, not the vehicle's: its fault fails
+// the CP reading node instead (VehicleDevices::cp_meter). The navigation's
+// sensors (DVL, pressure, GPS, INS) and the camera are named when their link
+// goes silent, but the vehicle acts on what their loss does (the navigation
+// device's own validity, the localization that needs the camera), not on
+// the loss itself: the filter coasts without a DVL fix, and a camera is not
+// needed once the structure is localized.
 
 #include <cstddef>
 #include <string_view>
@@ -43,11 +48,12 @@ struct HealthEvent {
 /// The devices' health over the run, with latching.
 class DeviceHealthMonitor {
  public:
-  /// Watches `devices` (non-null, outliving the monitor); `instrument` (may
-  /// be null) is watched but never latches. The last `event_capacity`
-  /// events are kept.
-  DeviceHealthMonitor(std::vector<const drivers::Device*> devices,
-                      const drivers::Device* instrument, std::size_t event_capacity);
+  /// Watches `latching` and `watched_only` (non-null, outliving the
+  /// monitor), numbered in that order; only the faults of `latching` latch.
+  /// The last `event_capacity` events are kept.
+  DeviceHealthMonitor(const std::vector<const drivers::Device*>& latching,
+                      const std::vector<const drivers::Device*>& watched_only,
+                      std::size_t event_capacity);
 
   /// Reads every device's health at `now`; latches a fault only once
   /// arm() ran (the pre-start gate waits for the devices, it does not fault
@@ -61,6 +67,8 @@ class DeviceHealthMonitor {
   [[nodiscard]] int deviceCount() const noexcept { return static_cast<int>(devices_.size()); }
   [[nodiscard]] const char* name(int device) const noexcept;
   [[nodiscard]] bool latched(int device) const noexcept;
+  /// Whether the device's faults latch (false: it is watched only).
+  [[nodiscard]] bool latches(int device) const noexcept;
   /// The reason the device gave when its fault latched ("" when not latched).
   [[nodiscard]] const char* latchedReason(int device) const noexcept;
   /// [s] when its fault latched (-1 when not latched).
@@ -83,7 +91,7 @@ class DeviceHealthMonitor {
  private:
   struct Watched {
     const drivers::Device* device = nullptr;
-    bool instrument = false;
+    bool latches = true;
     drivers::DeviceState reported = drivers::DeviceState::kOffline;
     bool seen = false;
     bool latched = false;

@@ -11,4 +11,16 @@ std::vector<drivers::Device*> VehicleDevices::all() const {
   return devices;
 }
 
+std::vector<const drivers::Device*> VehicleDevices::watchedOnly() const {
+  std::vector<const drivers::Device*> devices;
+  if (cp_meter != nullptr) {
+    devices.push_back(cp_meter);
+  }
+  if (navigation != nullptr) {
+    const std::vector<const drivers::Device*> sensors = navigation->sensors();
+    devices.insert(devices.end(), sensors.begin(), sensors.end());
+  }
+  return devices;
+}
+
 }  // namespace uvms::mission

@@ -227,17 +227,17 @@ TEST(MissionMonitorTest, EveryLatchedFaultIsRecordedWithItsRecoveryAndClear) {
   using drivers::DeviceState;
   using mission::HealthChange;
   monitor.recordTick(tick(1.0, "probe", 2, false, 0.0));
-  monitor.recordHealthEvent(1.0, "cp_meter", HealthChange::kReported, DeviceState::kFault,
+  monitor.recordHealthEvent(1.0, "ft_sensor", true, HealthChange::kReported, DeviceState::kFault,
                             "feedback timeout");
-  monitor.recordHealthEvent(1.2, "bravo", HealthChange::kReported, DeviceState::kFault,
+  monitor.recordHealthEvent(1.2, "bravo", true, HealthChange::kReported, DeviceState::kFault,
                             "feedback timeout");
-  monitor.recordHealthEvent(1.2, "bravo", HealthChange::kLatched, DeviceState::kFault,
+  monitor.recordHealthEvent(1.2, "bravo", true, HealthChange::kLatched, DeviceState::kFault,
                             "feedback timeout");
   monitor.recordTick(tick(1.3, "abort", 2, false, 0.0));
-  monitor.recordHealthEvent(2.0, "piston", HealthChange::kLatched, DeviceState::kFault,
+  monitor.recordHealthEvent(2.0, "piston", true, HealthChange::kLatched, DeviceState::kFault,
                             "heartbeat lost");
-  monitor.recordHealthEvent(3.0, "bravo", HealthChange::kReported, DeviceState::kOk, "ok");
-  monitor.recordHealthEvent(4.0, "bravo", HealthChange::kCleared, DeviceState::kOk,
+  monitor.recordHealthEvent(3.0, "bravo", true, HealthChange::kReported, DeviceState::kOk, "ok");
+  monitor.recordHealthEvent(4.0, "bravo", true, HealthChange::kCleared, DeviceState::kOk,
                             "cleared by the mission");
   const MissionSummary& summary = monitor.finish(5.0);
   ASSERT_EQ(summary.faults.size(), 2u);
@@ -256,6 +256,41 @@ TEST(MissionMonitorTest, EveryLatchedFaultIsRecordedWithItsRecoveryAndClear) {
     errors += event.kind == MissionEventKind::kError ? 1 : 0;
   }
   EXPECT_EQ(errors, 2);
+}
+
+// A watched-only device (a navigation sensor, the camera, the CP meter) is
+// named in the summary and the log when it reports a fault, though it never
+// latches, and its record closes when it reports ok again; a second loss is
+// a second record.
+TEST(MissionMonitorTest, AWatchedOnlyDevicesFaultIsRecordedUntilItReportsOkAgain) {
+  MissionMonitor monitor(kTolerance, kWindow, kDt, nullptr);
+  using drivers::DeviceState;
+  using mission::HealthChange;
+  monitor.recordTick(tick(1.0, "dock", 0, false, 0.0));
+  monitor.recordHealthEvent(1.0, "dvl", false, HealthChange::kReported, DeviceState::kOk, "ok");
+  monitor.recordHealthEvent(2.0, "dvl", false, HealthChange::kReported, DeviceState::kFault,
+                            "no dvl message within its timeout");
+  monitor.recordHealthEvent(3.0, "dvl", false, HealthChange::kReported, DeviceState::kOk, "ok");
+  monitor.recordHealthEvent(4.0, "dvl", false, HealthChange::kReported, DeviceState::kFault,
+                            "no dvl message within its timeout");
+  const MissionSummary& summary = monitor.finish(5.0);
+  ASSERT_EQ(summary.faults.size(), 2u);
+  EXPECT_EQ(summary.faults[0].device, "dvl");
+  EXPECT_FALSE(summary.faults[0].latched);
+  EXPECT_EQ(summary.faults[0].phase, "dock");
+  EXPECT_DOUBLE_EQ(summary.faults[0].time, 2.0);
+  EXPECT_DOUBLE_EQ(summary.faults[0].recovered, 3.0);
+  EXPECT_DOUBLE_EQ(summary.faults[1].time, 4.0);
+  EXPECT_DOUBLE_EQ(summary.faults[1].recovered, -1.0);
+  EXPECT_EQ(summary.tick_faults, 0);
+  int naming = 0;
+  for (const auto& event : monitor.events()) {
+    naming += event.kind == MissionEventKind::kWarning &&
+                      event.text.find("dvl") != std::string::npos
+                  ? 1
+                  : 0;
+  }
+  EXPECT_EQ(naming, 3);  // two faults, one return
 }
 
 TEST(MissionMonitorTest, HeldTicksAreCountedAndTheFirstNamed) {

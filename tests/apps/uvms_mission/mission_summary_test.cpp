@@ -46,7 +46,8 @@ MissionSummary example() {
   s.body_contacts = {{"bravo_link2", 2, 48.5, 0.3, 95.4, "probe", 3}};
   s.errors = {"a \"quoted\" message"};
   s.faults = {{"bravo", "feedback timeout", 70.5, "probe", 72.0, 80.25},
-              {"magnet_release", "attempt 1: failed", 81.0, "abort", -1.0, -1.0}};
+              {"magnet_release", "attempt 1: failed", 81.0, "abort", -1.0, -1.0},
+              {"dvl", "no dvl message within its timeout", 44.5, "dock", -1.0, -1.0, false}};
   s.magnet_peak_moment = 5.125;
   s.log_path = "logs/uvms_mission_0001.lcmlog";
   s.log_errors = 3;
@@ -100,7 +101,10 @@ TEST(MissionSummaryTest, JsonCarriesTheDocumentedFields) {
   EXPECT_EQ(json["body_contacts"][0]["first_phase"].as<std::string>(), "probe");
   EXPECT_EQ(json["body_contacts"][0]["first_probe_point"].as<int>(), 3);
   EXPECT_EQ(json["errors"][0].as<std::string>(), "a \"quoted\" message");
-  ASSERT_EQ(json["faults"].size(), 2u);
+  ASSERT_EQ(json["faults"].size(), 3u);
+  EXPECT_TRUE(json["faults"][0]["latched"].as<bool>());
+  EXPECT_EQ(json["faults"][2]["device"].as<std::string>(), "dvl");
+  EXPECT_FALSE(json["faults"][2]["latched"].as<bool>());
   EXPECT_EQ(json["faults"][0]["device"].as<std::string>(), "bravo");
   EXPECT_EQ(json["faults"][0]["reason"].as<std::string>(), "feedback timeout");
   EXPECT_DOUBLE_EQ(json["faults"][0]["time"].as<double>(), 70.5);

@@ -1,6 +1,6 @@
 // DeviceHealthMonitor: faults latch once control runs and stay latched when
 // the device reports ok again, until cleared (which needs the device ok);
-// the instrument never latches; every transition is an event, numbered, in
+// a watched-only device (the CP meter) never latches; every transition is an event, numbered, in
 // a ring that keeps the last ones.
 
 #include "mission/runtime/device_health_monitor.hpp"
@@ -16,8 +16,7 @@ using drivers::DeviceState;
 
 struct Health : ::testing::Test {
   testing::ScriptedVehicle vehicle;
-  DeviceHealthMonitor monitor{
-      {&vehicle.bravo, &vehicle.piston, &vehicle.cp_meter}, &vehicle.cp_meter, 16};
+  DeviceHealthMonitor monitor{{&vehicle.bravo, &vehicle.piston}, {&vehicle.cp_meter}, 16};
 
   void SetUp() override {
     for (auto* device : std::initializer_list<drivers::Device*>{&vehicle.bravo, &vehicle.piston,
@@ -70,13 +69,21 @@ TEST_F(Health, AFaultIsNotClearedWhileTheDeviceStillReportsIt) {
   EXPECT_TRUE(monitor.clear(monitor.find("bravo"), 2.0));  // not latched: nothing to clear
 }
 
-TEST_F(Health, TheInstrumentIsWatchedButNeverLatches) {
+TEST_F(Health, AWatchedOnlyDeviceIsReportedButNeverLatches) {
   monitor.arm();
   vehicle.cp_meter.health_.state = DeviceState::kFault;
   monitor.update(1.0);
   const int meter = monitor.find("cp_meter");
   EXPECT_EQ(monitor.reported(meter), DeviceState::kFault);
   EXPECT_FALSE(monitor.latched(meter));
+  EXPECT_FALSE(monitor.latches(meter));
+  EXPECT_TRUE(monitor.latches(monitor.find("bravo")));
+  EXPECT_EQ(monitor.firstLatched(), -1);
+  const HealthEvent* reported = monitor.event(monitor.eventCount() - 1);
+  ASSERT_NE(reported, nullptr);
+  EXPECT_EQ(reported->device, meter);
+  EXPECT_EQ(reported->state, DeviceState::kFault);
+  EXPECT_EQ(reported->change, HealthChange::kReported);
 }
 
 TEST_F(Health, EveryTransitionIsANumberedEvent) {
@@ -109,7 +116,7 @@ TEST_F(Health, EveryTransitionIsANumberedEvent) {
 }
 
 TEST_F(Health, TheRingKeepsTheLastEvents) {
-  DeviceHealthMonitor small({&vehicle.bravo}, nullptr, 2);
+  DeviceHealthMonitor small({&vehicle.bravo}, {}, 2);
   for (int i = 0; i < 5; ++i) {
     vehicle.bravo.health_.state = i % 2 == 0 ? DeviceState::kOk : DeviceState::kStarting;
     small.update(i);
@@ -123,8 +130,9 @@ TEST_F(Health, TheRingKeepsTheLastEvents) {
 
 TEST(HealthConstruction, RefusesANullDeviceAndNoRoomForEvents) {
   testing::ScriptedVehicle vehicle;
-  EXPECT_THROW(DeviceHealthMonitor({nullptr}, nullptr, 4), std::invalid_argument);
-  EXPECT_THROW(DeviceHealthMonitor({&vehicle.bravo}, nullptr, 0), std::invalid_argument);
+  EXPECT_THROW(DeviceHealthMonitor({nullptr}, {}, 4), std::invalid_argument);
+  EXPECT_THROW(DeviceHealthMonitor({&vehicle.bravo}, {nullptr}, 4), std::invalid_argument);
+  EXPECT_THROW(DeviceHealthMonitor({&vehicle.bravo}, {}, 0), std::invalid_argument);
 }
 
 }  // namespace

@@ -54,12 +54,40 @@ TEST(MissionTrees, ALocalizationFailureRunsTheAbortAndFails) {
   ASSERT_GE(robot.phases.size(), 2U);
   EXPECT_EQ(robot.phases.front(), "localize");
   EXPECT_EQ(robot.phases.back(), "abort");
-  EXPECT_DOUBLE_EQ(robot.piston_command, 0.0);  // magnet retracted in the abort
+  EXPECT_DOUBLE_EQ(robot.piston_command, -1.0);  // nothing attached: nothing to release
+  EXPECT_EQ(robot.following["eca"], "eca_fold");
+}
+
+// Free-swimming (not attached) with the piston's device lost: the abort's
+// release has nothing to undo and goes on at once, so the arms fold and the
+// vehicle surfaces without waiting for the piston.
+TEST(MissionTrees, APistonLostWhileFreeSwimmingDoesNotHoldUpTheFoldAndTheAscent) {
+  testing::FakeRobot robot;
+  ManualClock clock;
+  bt::NodeFactory factory;
+  registerMissionNodes(factory);
+  const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
+  robot.latched["eca_piston"] = "heartbeat lost";
+  robot.piston = 0.08;
+  robot.trajectory_on_start = Progress::kSucceeded;
+  robot.vehicle.translation() << 0, 0, 0.2;
+  Status status = Status::Running;
+  int ticks = 0;
+  for (; ticks < 1000 && status == Status::Running; ++ticks) {
+    clock.advance(0.1);
+    status = tree->tick();
+  }
+  EXPECT_EQ(status, Status::Failure);
+  EXPECT_DOUBLE_EQ(robot.piston_command, -1.0);
+  EXPECT_THAT(robot.cleared, ::testing::IsEmpty());
+  EXPECT_EQ(robot.following["eca"], "eca_fold");
+  EXPECT_TRUE(robot.enabled["auv_position"]);  // Surface ran
+  EXPECT_LT(ticks, 50);  // no 10 s wait for the piston
 }
 
 // A device fault latched from the start: the reactive health check fails the
 // first phase at its first tick (nothing is localized) and the abort runs.
-// The piston's device never reports ok: the probe is withdrawn (the Bravo
+// The vehicle is on the structure and the piston's device never reports ok: the probe is withdrawn (the Bravo
 // folds) and each of the three release attempts waits for the piston in vain
 // (ClearFault's 10 s), so the magnet is never commanded, the recovery fails
 // there and the ECA is not folded with the vehicle still on the structure.
@@ -71,6 +99,7 @@ TEST(MissionTrees, ALatchedFaultAbortsAtOnceAndAReleaseThatCannotActIsRetriedThe
   const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
   robot.latched["eca_piston"] = "heartbeat lost";
   robot.piston = 0.08;
+  robot.attached = true;
   robot.trajectory_on_start = Progress::kSucceeded;
   robot.vehicle.translation() << 0, 0, 0.2;
   Status status = Status::Running;
@@ -101,6 +130,7 @@ TEST(MissionTrees, AReleaseRetriedAfterThePistonRecoversFoldsAndSurfaces) {
   const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
   robot.latched["eca_piston"] = "heartbeat lost";
   robot.piston = 0.08;
+  robot.attached = true;
   robot.trajectory_on_start = Progress::kSucceeded;
   robot.vehicle.translation() << 0, 0, 0.2;
   Status status = Status::Running;
