@@ -177,6 +177,12 @@ class VehicleInterface {
   /// anchoring began (ControlPipeline::setAnchored); released, on the
   /// navigation again.
   virtual void setPoseAnchored(bool anchored) = 0;
+  /// [m] One-sigma of the horizontal position error the navigation has
+  /// gathered since anchoring began: sqrt(sigma_now^2 - sigma_anchor^2) of
+  /// its position uncertainty, the drift a vehicle held still can show
+  /// (large once the DVL is lost: the filter dead-reckons on the INS alone).
+  /// 0 while not anchored.
+  virtual double driftStddevSinceAnchored() const = 0;
   /// Filtered time derivative of the surge velocity [m/s^2], computed at the
   /// control rate (the docking contact detector of Fig. 16).
   virtual double surgeAcceleration() const = 0;

@@ -80,8 +80,18 @@ class VehicleSwitch final : public bt::ActionNode {
   const char* port_;
 };
 
+/// How many of the navigation's own one-sigma drift since anchoring the
+/// drift may exceed max_drift by before it counts as detachment. ESTIMATE:
+/// three sigma, so that a held vehicle whose navigation dead-reckons (the
+/// DVL lost) is not called detached by its own estimate's wander once in a
+/// few hundred checks.
+constexpr double kDriftSigmas = 3.0;
+
 /// Attached means the vehicle has not drifted from where it docked: the
 /// magnet is the only thing holding it while surge, sway and yaw are free.
+/// The navigation's drift since anchoring widens the limit: a drift its own
+/// uncertainty explains is not evidence that the magnet let go (the
+/// navigation's validity is the health monitor's to judge).
 class IsAttached final : public bt::ConditionNode {
  public:
   IsAttached(const bt::NodeConfig& config, VehicleInterface& vehicle)
@@ -95,7 +105,8 @@ class IsAttached final : public bt::ConditionNode {
       return Status::Failure;
     }
     const double drift = (vehicle_.vehiclePose().translation() - docked->translation()).norm();
-    return drift <= *max_drift ? Status::Success : Status::Failure;
+    const double limit = *max_drift + kDriftSigmas * vehicle_.driftStddevSinceAnchored();
+    return drift <= limit ? Status::Success : Status::Failure;
   }
 
   VehicleInterface& vehicle_;
@@ -254,7 +265,9 @@ void registerVehicleNodes(bt::NodeFactory& factory) {
             c, c.bound<VehicleInterface>(), "anchored");
       }));
   factory.registerCondition(
-      "IsAttached", "the vehicle is within max_drift of where it docked",
+      "IsAttached",
+      "the vehicle is within max_drift of where it docked, widened by three times the "
+      "navigation's own one-sigma drift since anchoring",
       {inputPort<Eigen::Isometry3d>("docked_pose", "vehicle pose recorded at docking"),
        inputPort<double>("max_drift", "[m]").withDefault(0.1)},
       [](const bt::NodeConfig& c) {

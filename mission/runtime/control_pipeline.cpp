@@ -1,6 +1,7 @@
 #include "mission/runtime/control_pipeline.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "libuvms/kinematics/forward_kinematics.hpp"
@@ -300,11 +301,22 @@ void ControlPipeline::setAnchored(bool anchored) noexcept {
   if (anchored && !state_.anchored) {
     state_.kinematic_pose = state_.sensed.vehicle_pose;
     state_.attached = true;
+    anchored_position_variance_ =
+        state_.sensed.navigation.position_stddev * state_.sensed.navigation.position_stddev;
     piston_released_ =
         std::max(joint_control_.pistonJoint().lower + kPistonReleasedMargin,
                  state_.sensed.q[joint_control_.pistonQ()] - kMagnetReleaseGap);
   }
   state_.anchored = anchored;
+}
+
+double ControlPipeline::driftStddevSinceAnchored() const noexcept {
+  if (!state_.anchored) {
+    return 0.0;
+  }
+  const double sigma = state_.sensed.navigation.position_stddev;
+  const double gathered = sigma * sigma - anchored_position_variance_;
+  return std::isfinite(gathered) && gathered > 0.0 ? std::sqrt(gathered) : 0.0;
 }
 
 void ControlPipeline::stop() noexcept {

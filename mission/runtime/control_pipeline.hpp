@@ -98,6 +98,9 @@ class ControlPipeline {
   /// minute without position aiding) must not move the arms' targets
   /// relative to the steel. The navigation itself, and vehiclePose(), keep
   /// running: an attachment check still sees the vehicle move.
+  /// [m] VehicleInterface::driftStddevSinceAnchored: from the navigation's
+  /// horizontal position uncertainty now and at anchoring.
+  [[nodiscard]] double driftStddevSinceAnchored() const noexcept;
   void setAnchored(bool anchored) noexcept;
 
   /// The devices' health, with their latched faults.
@@ -148,6 +151,8 @@ class ControlPipeline {
   /// [m] the piston at or below this has released the magnet (set at
   /// anchoring).
   double piston_released_ = 0.0;
+  /// [m^2] the navigation's horizontal position variance at anchoring.
+  double anchored_position_variance_ = 0.0;
   Wrench last_feedforward_ = Wrench::Zero();  ///< of the last tick before a fault
   bool touching_at_fault_ = false;
   TickState state_;

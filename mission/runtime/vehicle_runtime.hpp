@@ -70,6 +70,7 @@ class VehicleRuntime final : public TaskInterface,
   void setTrimHeld(bool held) override { pipeline_.vehicleActuation().trim().setHeld(held); }
   Eigen::Isometry3d vehiclePose() const override { return state().sensed.vehicle_pose; }
   void setPoseAnchored(bool anchored) override { pipeline_.setAnchored(anchored); }
+  double driftStddevSinceAnchored() const override { return pipeline_.driftStddevSinceAnchored(); }
   double surgeAcceleration() const override { return state().surge_acceleration; }
   // ForceInterface
   void tareForceSensor() override;

@@ -92,16 +92,17 @@ trees:
             - {type: ForceFailure, children: [{type: SubTree, tree: Abort}]}
 
   # Safe retreat from any phase (docs/reliability.md, "Safe state per
-  # phase"): arm tasks off, every DOF back in velocity control; the probe
-  # withdrawn first (the Bravo folds while the magnet still holds the vehicle
-  # and the thrusters balance the probe's reaction; a Bravo with a latched
-  # fault refuses at once and stays where its own firmware holds it); then
-  # the magnet released, retried and never hidden: each attempt first waits
-  # for the piston's device to report ok and clears its latch (the mission's
+  # phase"): arm tasks off; the probe withdrawn first (the Bravo folds while
+  # the magnet still holds the vehicle and the thrusters balance the probe's
+  # reaction; a Bravo with a latched fault refuses at once and stays where
+  # its own firmware holds it); then the magnet released if it holds
+  # (MagnetAttached), retried and never hidden: each attempt first waits for
+  # the piston's device to report ok and clears its latch (the mission's
   # explicit decision to use it again), and a release that fails every
   # attempt fails the recovery there, with the vehicle still on the
-  # structure and the arms not moved. Released, an arm whose device reports
-  # ok again is cleared so that it can fold, the arms fold and the vehicle
+  # structure and the arms not moved. Released (or free), every DOF back in
+  # velocity control, the piston stowed, an arm whose device reports ok
+  # again cleared so that it can fold, the arms folded and the vehicle
   # surfaces (under a latched fault the thrusters are off while free and the
   # positively buoyant vehicle floats up). A refused switch or a stalled fold
   # does not stop the ascent.
@@ -113,10 +114,10 @@ trees:
         - type: ForceSuccess
           children:
             - {type: SwitchTasks, ports: {disable: "eca_ee_pose, bravo_ee_pose, bravo_ee_compliant_pose, auv_velocity"}}
-        - {type: SetVehicleControlMode, ports: {velocity_dofs: "surge, sway, heave, yaw"}}
         - {type: AnchorPose, ports: {anchored: false}}
         # The probe is withdrawn while the magnet holds only when the
-        # thrusters can balance the Bravo's motion: without them the
+        # thrusters can balance the Bravo's motion: without them, or without
+        # the navigation's velocity that their loops balance it with, the
         # withdrawal itself tips the magnet off (the fault matrix and the
         # hil bus-drop run), so the magnet is released first, the probe
         # still pressing, and the Bravo folds with the arms after it.
@@ -125,6 +126,7 @@ trees:
             - type: Sequence
               children:
                 - {type: ClearFault, ports: {device: thrusters, timeout: 0.1}}
+                - {type: ClearFault, ports: {device: navigation, timeout: 0.1}}
                 - type: FollowManipulatorTrajectory
                   name: withdraw_probe
                   ports: {arm: bravo, trajectory: bravo_fold, timeout: 90, slow_start: true}
@@ -142,6 +144,21 @@ trees:
                   children:
                     - {type: ClearFault, ports: {device: eca_piston, timeout: 10}}
                     - {type: RetractMagnet}
+        # Free, the vehicle flies on its velocity loops again. Not before:
+        # on the structure the docked mode (heave loop, held trim on the
+        # others) holds it, as while probing, and loops on a drifting
+        # velocity estimate (the DVL lost) would push it off the magnet.
+        - {type: SetVehicleControlMode, ports: {velocity_dofs: "surge, sway, heave, yaw"}}
+        # The piston stowed if it can be: after a release it is in already;
+        # free-swimming with it out (a fault before the attachment) it comes
+        # in now, and a lost piston is not waited for.
+        - type: ForceSuccess
+          name: stow_piston
+          children:
+            - type: Sequence
+              children:
+                - {type: ClearFault, ports: {device: eca_piston, timeout: 0.1}}
+                - {type: RetractMagnet}
         - {type: ForceSuccess, children: [{type: ClearFault, ports: {device: bravo, timeout: 0.1}}]}
         - {type: ForceSuccess, children: [{type: ClearFault, ports: {device: eca_joint1, timeout: 0.1}}]}
         - {type: ForceSuccess, children: [{type: SubTree, tree: FoldArms}]}

@@ -55,6 +55,7 @@ class FakeRobot final : public TaskInterface,
   bool attached = false;
   std::array<bool, 6> velocity_dofs{true, true, true, false, false, true};
   bool anchored = false;
+  double drift_stddev = 0.0;
   bool trim_held = false;
   Eigen::Isometry3d vehicle = Eigen::Isometry3d::Identity();
   double surge_acceleration = 0.0;
@@ -163,6 +164,7 @@ class FakeRobot final : public TaskInterface,
   void setTrimHeld(bool held) override { trim_held = held; }
   Eigen::Isometry3d vehiclePose() const override { return vehicle; }
   void setPoseAnchored(bool value) override { anchored = value; }
+  double driftStddevSinceAnchored() const override { return drift_stddev; }
   double surgeAcceleration() const override { return surge_acceleration; }
 
   // ForceInterface

@@ -55,6 +55,21 @@ TEST(IsAttached, DriftBeyondTheLimitIsDetachment) {
   EXPECT_EQ(h.tick(), Status::Failure);
 }
 
+// A navigation that dead-reckons (the DVL lost) wanders by its own
+// uncertainty: a drift within three of its sigmas past the limit is not a
+// detachment, one beyond them is.
+TEST(IsAttached, TheNavigationsOwnDriftSinceAnchoringWidensTheLimit) {
+  Harness h(
+      singleNodeTree("{type: IsAttached, ports: {docked_pose: {position: [0, 0, 10], "
+                     "orientation: [1, 0, 0, 0]}, max_drift: 0.1}}"));
+  h.robot.vehicle.translation() << 0.3, 0.0, 10;
+  EXPECT_EQ(h.tick(), Status::Failure);
+  h.robot.drift_stddev = 0.08;  // limit 0.1 + 3 x 0.08 = 0.34 m
+  EXPECT_EQ(h.tick(), Status::Success);
+  h.robot.vehicle.translation() << 0.35, 0.0, 10;
+  EXPECT_EQ(h.tick(), Status::Failure);
+}
+
 TEST(TestAttachment, AHeldVehicleSucceedsAndTheFeedForwardIsCleared) {
   Harness h(
       singleNodeTree("{type: TestAttachment, ports: {surge_velocity: -0.2, duration: 0.25}}"));

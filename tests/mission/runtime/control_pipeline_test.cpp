@@ -244,6 +244,23 @@ TEST_F(Pipeline, ProbingABravoFaultKeepsTheThrustAndTheLastFeedForwardUntilRelea
   EXPECT_EQ(vehicle.thrusters.setpoints.cwiseAbs().maxCoeff(), 0.0);
 }
 
+// The navigation's drift since anchoring is the uncertainty it gathered
+// since then, not its absolute one (no position fix down here for minutes).
+TEST_F(Pipeline, TheDriftSinceAnchoringIsTheUncertaintyGatheredSinceThen) {
+  vehicle.navigation.sample_.position_stddev = 0.5;
+  tick();
+  EXPECT_DOUBLE_EQ(pipeline.driftStddevSinceAnchored(), 0.0);  // not anchored
+  pipeline.setAnchored(true);
+  vehicle.navigation.sample_.position_stddev = 1.3;
+  tick();
+  EXPECT_NEAR(pipeline.driftStddevSinceAnchored(), 1.2, 1e-12);  // sqrt(1.69 - 0.25)
+  vehicle.navigation.sample_.position_stddev = std::nan("");
+  tick();
+  EXPECT_DOUBLE_EQ(pipeline.driftStddevSinceAnchored(), 0.0);  // unknown widens nothing
+  pipeline.setAnchored(false);
+  EXPECT_DOUBLE_EQ(pipeline.driftStddevSinceAnchored(), 0.0);
+}
+
 // Undocking: the piston is lost half-way in. A reading 5 mm behind its
 // anchored position, taken while its device was healthy, already released
 // the magnet (its gap is that retraction at least), so the recovery need not

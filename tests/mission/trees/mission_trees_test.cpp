@@ -54,7 +54,7 @@ TEST(MissionTrees, ALocalizationFailureRunsTheAbortAndFails) {
   ASSERT_GE(robot.phases.size(), 2U);
   EXPECT_EQ(robot.phases.front(), "localize");
   EXPECT_EQ(robot.phases.back(), "abort");
-  EXPECT_DOUBLE_EQ(robot.piston_command, -1.0);  // nothing attached: nothing to release
+  EXPECT_DOUBLE_EQ(robot.piston_command, 0.0);  // nothing attached: the piston stowed
   EXPECT_EQ(robot.following["eca"], "eca_fold");
 }
 
