@@ -246,8 +246,7 @@ void MissionMonitor::recordHealthEvent(double time, std::string_view device, boo
         summary_.faults.push_back({name, std::string(reason), time, phase_, -1.0, -1.0, false});
         emit(time, MissionEventKind::kWarning,
              "device fault (watched, not latched): " + name + ": " + std::string(reason));
-      } else if (fault != nullptr && state == drivers::DeviceState::kOk &&
-                 fault->recovered < 0.0) {
+      } else if (fault != nullptr && state == drivers::DeviceState::kOk && fault->recovered < 0.0) {
         fault->recovered = time;
         emit(time, MissionEventKind::kWarning,
              "device " + name + " reports ok again" +

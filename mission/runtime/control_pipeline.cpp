@@ -303,9 +303,8 @@ void ControlPipeline::setAnchored(bool anchored) noexcept {
     state_.attached = true;
     anchored_position_variance_ =
         state_.sensed.navigation.position_stddev * state_.sensed.navigation.position_stddev;
-    piston_released_ =
-        std::max(joint_control_.pistonJoint().lower + kPistonReleasedMargin,
-                 state_.sensed.q[joint_control_.pistonQ()] - kMagnetReleaseGap);
+    piston_released_ = std::max(joint_control_.pistonJoint().lower + kPistonReleasedMargin,
+                                state_.sensed.q[joint_control_.pistonQ()] - kMagnetReleaseGap);
   }
   state_.anchored = anchored;
 }

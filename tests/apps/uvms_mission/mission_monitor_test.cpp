@@ -285,10 +285,9 @@ TEST(MissionMonitorTest, AWatchedOnlyDevicesFaultIsRecordedUntilItReportsOkAgain
   EXPECT_EQ(summary.tick_faults, 0);
   int naming = 0;
   for (const auto& event : monitor.events()) {
-    naming += event.kind == MissionEventKind::kWarning &&
-                      event.text.find("dvl") != std::string::npos
-                  ? 1
-                  : 0;
+    naming +=
+        event.kind == MissionEventKind::kWarning && event.text.find("dvl") != std::string::npos ? 1
+                                                                                                : 0;
   }
   EXPECT_EQ(naming, 3);  // two faults, one return
 }

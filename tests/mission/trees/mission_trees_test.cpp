@@ -82,13 +82,13 @@ TEST(MissionTrees, APistonLostWhileFreeSwimmingDoesNotHoldUpTheFoldAndTheAscent)
   EXPECT_THAT(robot.cleared, ::testing::IsEmpty());
   EXPECT_EQ(robot.following["eca"], "eca_fold");
   EXPECT_TRUE(robot.enabled["auv_position"]);  // Surface ran
-  EXPECT_LT(ticks, 50);  // no 10 s wait for the piston
+  EXPECT_LT(ticks, 50);                        // no 10 s wait for the piston
 }
 
 // A device fault latched from the start: the reactive health check fails the
 // first phase at its first tick (nothing is localized) and the abort runs.
-// The vehicle is on the structure and the piston's device never reports ok: the probe is withdrawn (the Bravo
-// folds) and each of the three release attempts waits for the piston in vain
+// The vehicle is on the structure and the piston's device never reports ok: the probe is withdrawn
+// (the Bravo folds) and each of the three release attempts waits for the piston in vain
 // (ClearFault's 10 s), so the magnet is never commanded, the recovery fails
 // there and the ECA is not folded with the vehicle still on the structure.
 TEST(MissionTrees, ALatchedFaultAbortsAtOnceAndAReleaseThatCannotActIsRetriedThenFails) {
