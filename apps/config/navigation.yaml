@@ -90,10 +90,14 @@ filter:
 device:
   require: [attitude, depth, dvl]
   # [s] ESTIMATE: ten INS periods ([SCN] ins rate="100.0") without an IMU
-  # sample put the navigation in fault.
+  # sample put the navigation in fault; also the ins link's timeout.
   imu_timeout: 0.1
 
 # How each sensor reaches the host (drivers/nav, nav_sensor_config.hpp).
+# The sensors listed are those whose links the navigation device watches
+# (its sensors(): imu or ahrs the ins, dvl, depth the pressure, gps), each
+# link in fault after its source's timeout above without a message
+# (device.imu_timeout, filter.dvl/depth/position.timeout).
 # Device paths, rates and latencies: ESTIMATE until read off the vehicle's
 # wiring; samples are stamped with the receive time minus `latency`.
 sensors:

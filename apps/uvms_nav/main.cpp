@@ -121,6 +121,7 @@ void writeSummary(std::ostream& out, const Totals& totals, const drivers::NavSen
   counts(json, "too_old", f.too_old);
   counts(json, "slot_full", f.slot_full);
   json.key("no_bottom_lock").value(static_cast<double>(f.no_bottom_lock));
+  json.key("no_fix").value(static_cast<double>(f.no_fix));
   json.key("imu_out_of_order").value(static_cast<double>(f.imu_out_of_order));
   json.key("imu_gaps").value(static_cast<double>(f.imu_gaps));
   json.key("uninitialized_ticks").value(static_cast<double>(f.uninitialized_ticks));

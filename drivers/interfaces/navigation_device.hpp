@@ -4,6 +4,8 @@
 // (drivers/nav/filtered_navigation.hpp) fusing INS, DVL, pressure and GPS as
 // the Girona1000's cola2 navigator does.
 
+#include <vector>
+
 #include <Eigen/Geometry>
 
 #include "drivers/interfaces/device.hpp"
@@ -30,6 +32,12 @@ struct NavigationSample {
 class NavigationDevice : public Device {
  public:
   virtual const NavigationSample& sample() const noexcept = 0;
+  /// The sensors behind the navigation, each a Device whose health is its
+  /// link's (heard within its timeout or not), so that a lost sensor is
+  /// named; the navigation drives them, their own start, update and stop do
+  /// nothing. They live as long as the navigation. Called at construction
+  /// time (it allocates), never in the tick. Default: none.
+  [[nodiscard]] virtual std::vector<const Device*> sensors() const { return {}; }
 };
 
 }  // namespace uvms::drivers

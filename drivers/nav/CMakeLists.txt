@@ -15,6 +15,7 @@ uvms_library(uvms_nav ALIAS nav
     nmea_nav_driver.cpp
     ins_nmea_driver.cpp
     filtered_navigation.cpp
+    navigation_sensor_health.cpp
     recording_navigation_sensors.cpp
     vnymr_imu_driver.cpp
     nav_stream.cpp

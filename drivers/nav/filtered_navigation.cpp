@@ -21,6 +21,31 @@ constexpr const char* kRequiredSourceMissing[] = {
 static_assert(sizeof(kRequiredSourceMissing) / sizeof(kRequiredSourceMissing[0]) ==
               navigation::kAidingCount);
 
+// The sensor that sent an aiding sample: the INS's attitude and heading
+// outputs are the ins's, every position fix the gps's.
+NavigationLink senderOf(const navigation::AttitudeSample&) noexcept {
+  return NavigationLink::kIns;
+}
+NavigationLink senderOf(const navigation::HeadingSample&) noexcept {
+  return NavigationLink::kIns;
+}
+NavigationLink senderOf(const navigation::DvlSample&) noexcept {
+  return NavigationLink::kDvl;
+}
+NavigationLink senderOf(const navigation::DepthSample&) noexcept {
+  return NavigationLink::kPressure;
+}
+NavigationLink senderOf(const navigation::PositionFixSample&) noexcept {
+  return NavigationLink::kGps;
+}
+
+// The `device` map, with the links of the sensors the `sensors` map configures.
+FilteredNavigationConfig deviceConfig(const ConfigNode& navigation) {
+  FilteredNavigationConfig config = FilteredNavigationConfig::fromConfig(navigation["device"]);
+  config.links = fittedLinks(NavSensorsConfig::fromConfig(navigation["sensors"]));
+  return config;
+}
+
 }  // namespace
 
 FilteredNavigationConfig FilteredNavigationConfig::fromConfig(const ConfigNode& node) {
@@ -49,25 +74,49 @@ FilteredNavigationConfig FilteredNavigationConfig::fromConfig(const ConfigNode& 
 FilteredNavigation::FilteredNavigation(NavigationSensors& sensors,
                                        const navigation::NavigationFilterConfig& filter,
                                        const FilteredNavigationConfig& config)
-    : sensors_(sensors), config_(config), filter_(filter) {}
+    : sensors_(sensors),
+      config_(config),
+      filter_(filter),
+      // The link timeouts are the sources' own (navigation.yaml).
+      links_{NavigationSensorHealth(NavigationLink::kIns, config.imu_timeout),
+             NavigationSensorHealth(NavigationLink::kDvl, filter.dvl.timeout),
+             NavigationSensorHealth(NavigationLink::kPressure, filter.depth.timeout),
+             NavigationSensorHealth(NavigationLink::kGps, filter.position.timeout)} {}
 
 FilteredNavigation::FilteredNavigation(NavigationSensors& sensors, const ConfigNode& navigation)
     : FilteredNavigation(sensors,
                          navigation::NavigationFilterConfig::fromConfig(navigation["filter"]),
-                         FilteredNavigationConfig::fromConfig(navigation["device"])) {}
+                         deviceConfig(navigation)) {}
+
+std::vector<const Device*> FilteredNavigation::sensors() const {
+  std::vector<const Device*> out;
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    if (config_.links[i]) {
+      out.push_back(&links_[i]);
+    }
+  }
+  return out;
+}
 
 void FilteredNavigation::start(double now) {
   sensors_.start(now);
   imu_.clear();
+  polled_.clear();
   aiding_.clear();
   last_imu_ = now;  // the IMU timeout runs from the start
   ready_ = false;
   health_ = {DeviceState::kStarting, -1.0, "waiting for the navigation filter"};
+  for (NavigationSensorHealth& link : links_) {
+    link.begin();
+  }
 }
 
 void FilteredNavigation::stop() noexcept {
   sensors_.stop();
   health_ = {DeviceState::kOffline, health_.last_feedback, "stopped"};
+  for (NavigationSensorHealth& link : links_) {
+    link.end();
+  }
 }
 
 void FilteredNavigation::update(double now) noexcept {
@@ -75,8 +124,19 @@ void FilteredNavigation::update(double now) noexcept {
     return;
   }
   imu_.clear();
-  sensors_.poll(now, imu_, aiding_);
+  polled_.clear();
+  sensors_.poll(now, imu_, polled_);
   const std::size_t n = imu_.size();
+  if (n > 0) {
+    linkOf(NavigationLink::kIns).heard(now);
+  }
+  for (std::size_t i = 0; i < polled_.size(); ++i) {
+    linkOf(std::visit([](const auto& s) noexcept { return senderOf(s); }, polled_[i])).heard(now);
+    (void)aiding_.push(polled_[i]);  // a full queue counts the loss itself
+  }
+  for (NavigationSensorHealth& link : links_) {
+    link.check(now);
+  }
   for (std::size_t i = 0; i < n; ++i) {
     // The aiding goes with the newest IMU sample: its stamps are then at or
     // before the filter's newest tick, where the filter places them.

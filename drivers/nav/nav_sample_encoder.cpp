@@ -77,12 +77,16 @@ Pd0Ensemble dvlEnsemble(double wire_time, const navigation::DvlSample& s, double
   return e;
 }
 
-// A fix through the tangent plane at the GPS origin, its one-sigma as HDOP x `fix_stddev`.
+// A fix through the tangent plane at the GPS origin, its one-sigma as HDOP x
+// `fix_stddev`; a sample without a fix as quality 0 (no position).
 NmeaGga gga(double wire_time, const navigation::PositionFixSample& s,
             const navigation::LocalTangentPlane& plane, double fix_stddev) noexcept {
-  const Eigen::Vector3d geodetic = plane.toGeodetic(s.position);
   NmeaGga g;
   g.utc_seconds = wire_time;
+  if (!s.fix) {
+    return g;
+  }
+  const Eigen::Vector3d geodetic = plane.toGeodetic(s.position);
   g.latitude_deg = geodetic.x();
   g.longitude_deg = geodetic.y();
   g.quality = 1;

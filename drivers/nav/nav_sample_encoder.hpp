@@ -16,7 +16,9 @@
 //   DepthSample                 -> $YXDPT on `depth`
 //   PositionFixSample           -> $GPGGA on `gps`, through the configured
 //                                  origin's tangent plane; north and east
-//                                  only, one-sigma as HDOP x fix_stddev
+//                                  only, one-sigma as HDOP x fix_stddev;
+//                                  one without a fix as quality 0 with
+//                                  empty position fields
 //   HeadingSample               -> $HEHDT on `ahrs`
 //   AttitudeSample              -> $PASHR on `ahrs`
 // Samples carry their sensor's frame already (mounting is the filter's).

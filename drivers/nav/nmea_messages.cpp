@@ -314,6 +314,11 @@ std::size_t encodeHdt(char* b, std::size_t n, std::string_view talker,
 
 std::size_t encodeGga(char* b, std::size_t n, std::string_view talker, const NmeaGga& m) noexcept {
   const Clock c = clockOf(m.utc_seconds);
+  if (m.quality == 0) {
+    return finishNmeaSentence(b, n,
+                              std::snprintf(b, n, "$%.2sGGA,%02d%02d%06.3f,,,,,0,%02d,,,,,,,",
+                                            talker.data(), c.hh, c.mm, c.ss, m.satellites));
+  }
   const Sexagesimal lat = sexagesimal(m.latitude_deg, 'N', 'S');
   const Sexagesimal lon = sexagesimal(m.longitude_deg, 'E', 'W');
   return finishNmeaSentence(

@@ -118,7 +118,8 @@ struct NmeaVnymr {
 [[nodiscard]] bool nmeaNumber(std::string_view field, double& out) noexcept;
 
 /// Decoders: kMalformed when a field is missing or not a number where one
-/// is required; kNoFix for GGA quality 0 and RMC status V.
+/// is required; kNoFix for GGA quality 0 (its other fields unread: a
+/// receiver without a fix leaves them empty) and RMC status V.
 [[nodiscard]] NmeaDecode decodeHdt(const NmeaSentence& s, NmeaHeading& out) noexcept;
 [[nodiscard]] NmeaDecode decodeGga(const NmeaSentence& s, NmeaGga& out) noexcept;
 [[nodiscard]] NmeaDecode decodeRmc(const NmeaSentence& s, NmeaRmc& out) noexcept;
@@ -137,6 +138,9 @@ struct NmeaVnymr {
 
 /// Encoders: write a whole sentence with checksum and "\r\n" into `buffer`
 /// and return its length (0 if it does not fit). `talker` is two letters.
+/// A GGA of quality 0 (no fix) is written as a receiver without a fix sends
+/// it: time, quality and satellites, the position, HDOP and altitude fields
+/// empty (NMEA 0183 allows null fields there).
 std::size_t encodeHdt(char* buffer, std::size_t capacity, std::string_view talker,
                       const NmeaHeading& m) noexcept;
 std::size_t encodeGga(char* buffer, std::size_t capacity, std::string_view talker,

@@ -70,14 +70,17 @@ void NmeaNavDriver::handle(const NmeaSentence& s, double stamp, AidingQueue& out
     case NmeaKind::kGga: {
       NmeaGga g;
       result = decodeGga(s, g);
+      navigation::PositionFixSample fix;
+      fix.stamp = stamp;
+      fix.has_down = false;
       if (result == NmeaDecode::kOk) {
-        navigation::PositionFixSample fix;
-        fix.stamp = stamp;
         fix.position = plane_.toNed(g.latitude_deg, g.longitude_deg);
         fix.position.z() = 0.0;  // at the surface; depth comes from pressure
         const double sd = config_.fix_stddev * (g.hdop > 0.0 ? g.hdop : 1.0);
         fix.stddev = Eigen::Vector3d(sd, sd, sd);
-        fix.has_down = false;
+      }
+      if (result != NmeaDecode::kMalformed) {
+        fix.fix = result == NmeaDecode::kOk;
         queue(fix, out);
       }
       break;

@@ -5,7 +5,9 @@
 // host's receive time minus the configured latency.
 //   $PASHR, $PRDID  -> AttitudeSample (sensor frame to NED)
 //   $--HDT          -> HeadingSample
-//   $--GGA          -> PositionFixSample in the local NED frame (north, east)
+//   $--GGA          -> PositionFixSample in the local NED frame (north, east);
+//                      quality 0 -> one without a fix (the receiver is
+//                      alive, its antenna may be under water)
 //   $--DPT          -> DepthSample (field 1: the sensor's depth)
 //   $--XDR pressure -> DepthSample through (p - p_atm) / (rho g)
 // Sentences of other kinds are counted and ignored.
@@ -28,7 +30,7 @@ namespace uvms::drivers {
 struct NmeaDriverStats {
   std::uint64_t samples = 0;    ///< samples queued
   std::uint64_t malformed = 0;  ///< checksum fine, a field unusable
-  std::uint64_t no_fix = 0;     ///< GGA quality 0, RMC status V
+  std::uint64_t no_fix = 0;     ///< GGA quality 0 (queued without a fix), RMC status V
   std::uint64_t ignored = 0;    ///< sentence kinds this driver does not use
 };
 

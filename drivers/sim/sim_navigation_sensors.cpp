@@ -222,12 +222,18 @@ void SimNavigationSensors::measurePressure(double t, const PlantState& state, bo
 }
 
 void SimNavigationSensors::measureGps(double t, const PlantState& state, bool up) noexcept {
-  const Eigen::Vector3d antenna = pointPosition(state, parameters_.gps_mount.lever_arm);
-  if (!up || antenna.z() > parameters_.gps_max_antenna_depth) {
+  if (!up) {
     return;
   }
+  const Eigen::Vector3d antenna = pointPosition(state, parameters_.gps_mount.lever_arm);
   navigation::PositionFixSample fix;
   fix.stamp = t;
+  if (antenna.z() > parameters_.gps_max_antenna_depth) {
+    // Submerged: the receiver keeps reporting, without a fix.
+    fix.fix = false;
+    send(aiding_wire_, Output::kGps, t, parameters_.gps.latency, navigation::AidingSample(fix));
+    return;
+  }
   fix.position = antenna;
   fix.position.x() += gps_noise_.gaussian(errors_.gps_noise);
   fix.position.y() += gps_noise_.gaussian(errors_.gps_noise);

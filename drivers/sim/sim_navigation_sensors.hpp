@@ -12,9 +12,12 @@
 //   DVL     8 Hz: bottom-track velocity of the head in its frame, bottom lock
 //         only within its altitude range over a flat seabed;
 //   pressure 5 Hz: depth of the sensor;
-//   GPS     1 Hz: the antenna's position, only while it is out of the water.
+//   GPS     1 Hz: the antenna's position while it is out of the water, a
+//         sample without a fix while it is under (a receiver keeps sending
+//         its sentences without a fix).
 //
-// A dropout cuts a sensor's wire: what it measures meanwhile is lost.
+// A dropout cuts a sensor's wire: what it measures meanwhile is lost, so
+// the GPS sends nothing at all.
 
 #include <array>
 #include <cstddef>

@@ -351,6 +351,10 @@ void NavigationFilter::update(const NavigationInput& input, NavigationEstimate& 
       ++counters_.no_bottom_lock;
       continue;
     }
+    if (const auto* fix = std::get_if<PositionFixSample>(&sample); fix && !fix->fix) {
+      ++counters_.no_fix;
+      continue;
+    }
     const double stamp = stampOf(sample);
     if (!(stamp >= oldest)) {
       ++counters_.too_old[source];

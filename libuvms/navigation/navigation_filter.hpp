@@ -15,8 +15,8 @@
 // `history` seconds of ticks (prior state, covariance, IMU sample and the
 // measurements fused there) and, when a sample older than the newest tick
 // arrives, re-runs the ticks from its slot forward. Innovations are gated by
-// their Mahalanobis distance; rejected, late and lock-less samples are
-// counted per source. The design follows cola2's navigator (the Girona1000's
+// their Mahalanobis distance; rejected, late, lock-less and fix-less samples
+// are counted. The design follows cola2's navigator (the Girona1000's
 // own stack: EKF over IMU, DVL, pressure, USBL/GPS) and robot_localization's
 // ekf_node (per-sensor Mahalanobis thresholds, history re-propagation for
 // late measurements); see docs/navigation.md.
@@ -65,6 +65,7 @@ struct NavigationCounters {
   std::array<std::uint64_t, kAidingCount> too_old{};    ///< older than the history
   std::array<std::uint64_t, kAidingCount> slot_full{};  ///< too many samples in one tick
   std::uint64_t no_bottom_lock = 0;                     ///< DVL samples without bottom track
+  std::uint64_t no_fix = 0;                             ///< position samples without a fix
   std::uint64_t imu_out_of_order = 0;                   ///< IMU stamp not after the previous one
   std::uint64_t imu_gaps = 0;                           ///< IMU steps longer than max_imu_gap
   std::uint64_t uninitialized_ticks = 0;                ///< ticks before the first attitude sample

@@ -57,6 +57,10 @@ struct PositionFixSample {
   /// sets has_down = false (only north and east are fused).
   Eigen::Vector3d stddev = Eigen::Vector3d::Constant(1.0);
   bool has_down = false;
+  /// false: the receiver reports that it has no fix (NMEA GGA quality 0, a
+  /// GPS antenna under water): its link is alive, position and stddev are
+  /// meaningless and the filter does not fuse the sample.
+  bool fix = true;
 };
 
 /// Any aiding measurement, as queued for the filter.

@@ -192,3 +192,23 @@ def test_corrupted_sentences_are_rejected_by_both(tool, tmp_path):
     good = [s for i, s in enumerate(corrupted) if i % 4]
     for ours, sentence in zip(decoded, good):
         assert_matches(ours, expected(pynmea2.parse(sentence, check=True)))
+
+
+def test_gga_without_a_fix_both_ways(tool, tmp_path):
+    # A receiver without a fix (u-blox style: empty position, HDOP 99.99)
+    # as pynmea2 writes it decodes as no fix, not as malformed.
+    theirs = str(pynmea2.GGA("GP", "GGA", ("092725.00", "", "", "", "", "0", "00", "99.99",
+                                            "", "", "", "", "", "")))
+    decoded, counters = decode(tool, tmp_path, theirs + "\r\n")
+    assert counters["sentences"] == 1
+    assert decoded == [{"kind": "error", "address": "GPGGA", "result": "no_fix"}]
+    # Ours parses in pynmea2 as quality 0 with the position fields empty.
+    spec = tmp_path / "spec.txt"
+    spec.write_text("gga 34045.5 41.98 2.82 0 3 0 0\n")
+    out = subprocess.run([tool, "nmea-encode", str(spec)], check=True, capture_output=True)
+    msg = pynmea2.parse(out.stdout.decode("ascii").strip(), check=True)
+    assert isinstance(msg, pynmea2.GGA)
+    assert msg.gps_qual == 0
+    assert (msg.lat, msg.lat_dir, msg.lon, msg.lon_dir) == ("", "", "", "")
+    assert msg.num_sats == "03"
+    assert msg.timestamp.hour == 9 and msg.timestamp.minute == 27

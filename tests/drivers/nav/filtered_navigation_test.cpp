@@ -1,5 +1,7 @@
 #include "drivers/nav/filtered_navigation.hpp"
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,9 +18,43 @@ using navigation::AttitudeSample;
 using navigation::DepthSample;
 using navigation::DvlSample;
 using navigation::ImuSample;
+using navigation::PositionFixSample;
+
+const std::string kNavigationYaml = std::string(UVMS_SOURCE_DIR) + "/apps/config/navigation.yaml";
 
 ConfigNode navigationYaml() {
-  return ConfigNode::loadFile(std::string(UVMS_SOURCE_DIR) + "/apps/config/navigation.yaml");
+  return ConfigNode::loadFile(kNavigationYaml);
+}
+
+/// navigation.yaml without the sensors `names` in its `sensors:` map.
+ConfigNode navigationYamlWithout(const std::vector<std::string>& names) {
+  std::ifstream in(kNavigationYaml);
+  std::ostringstream out;
+  bool in_sensors = false, skipping = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != ' ' && line[0] != '#') {
+      in_sensors = line == "sensors:";
+    }
+    if (in_sensors && line.size() > 2 && line.compare(0, 2, "  ") == 0 && line[2] != ' ' &&
+        line[2] != '#') {
+      skipping = false;
+      for (const std::string& name : names) {
+        skipping = skipping || line.compare(2, name.size() + 1, name + ":") == 0;
+      }
+    }
+    if (!skipping) {
+      out << line << '\n';
+    }
+  }
+  return ConfigNode::parse(out.str(), "navigation.yaml");
+}
+
+std::vector<std::string> namesOf(const std::vector<const Device*>& devices) {
+  std::vector<std::string> names;
+  for (const Device* d : devices) {
+    names.emplace_back(d->name());
+  }
+  return names;
 }
 
 /// Sensors of a vehicle at rest, level, heading north, 3 m deep: the test
@@ -48,13 +84,22 @@ class StillSensors final : public NavigationSensors {
     if (dvl_on) {
       DvlSample d;
       d.stamp = now;
-      d.bottom_lock = true;
-      d.altitude = 10.0;
+      d.bottom_lock = dvl_lock;
+      d.altitude = dvl_lock ? 10.0 : 0.0;
       (void)aiding.push(AidingSample(d));
+    }
+    if (gps_on) {
+      // Under water: a receiver reporting no fix, its position meaningless.
+      PositionFixSample f;
+      f.stamp = now;
+      f.position = Eigen::Vector3d(500.0, -300.0, 0.0);
+      f.fix = false;
+      (void)aiding.push(AidingSample(f));
     }
   }
   void stop() noexcept override { ++stops; }
-  bool imu_on = true, attitude_on = true, depth_on = true, dvl_on = true;
+  bool imu_on = true, attitude_on = true, depth_on = true, dvl_on = true, dvl_lock = true;
+  bool gps_on = true;
   int starts = 0, stops = 0;
 };
 
@@ -117,6 +162,129 @@ TEST_F(Fixture, AMissingDvlIsReportedAndALostImuIsAFault) {
   tick(2);
   EXPECT_EQ(navigation.health().state, DeviceState::kFault);
   EXPECT_NE(std::string(navigation.health().reason).find("no IMU sample"), std::string::npos);
+}
+
+// The sensors are those navigation.yaml's `sensors:` map configures, named
+// as the fault matrix names them: the INS's IMU and AHRS outputs are the ins.
+TEST_F(Fixture, SensorsAreTheConfiguredOnesByName) {
+  EXPECT_EQ(namesOf(navigation.sensors()),
+            (std::vector<std::string>{"ins", "dvl", "pressure", "gps"}));
+  FilteredNavigation without_gps_and_dvl(sensors, navigationYamlWithout({"gps", "dvl"}));
+  EXPECT_EQ(namesOf(without_gps_and_dvl.sensors()), (std::vector<std::string>{"ins", "pressure"}));
+  FilteredNavigation ahrs_only(sensors, navigationYamlWithout({"imu", "dvl", "gps", "depth"}));
+  EXPECT_EQ(namesOf(ahrs_only.sensors()), (std::vector<std::string>{"ins"}));
+  // From explicit configurations: the links it lists, nothing by default.
+  const auto filter = navigation::NavigationFilterConfig::fromConfig(navigationYaml()["filter"]);
+  FilteredNavigationConfig config;
+  EXPECT_TRUE(FilteredNavigation(sensors, filter, config).sensors().empty());
+  config.links[static_cast<int>(NavigationLink::kGps)] = true;
+  EXPECT_EQ(namesOf(FilteredNavigation(sensors, filter, config).sensors()),
+            (std::vector<std::string>{"gps"}));
+}
+
+// Each link follows its own sensor: starting until heard, ok while heard,
+// fault after its navigation.yaml timeout (dvl 0.5 s, depth 1.0 s, position
+// 3.0 s, device.imu_timeout 0.1 s), ok again when heard; offline once stopped.
+TEST_F(Fixture, EachSensorIsOkWhileHeardAndAFaultAfterItsTimeout) {
+  const std::vector<const Device*> links = navigation.sensors();
+  ASSERT_EQ(links.size(), 4u);
+  const Device& ins = *links[0];
+  const Device& dvl = *links[1];
+  const Device& pressure = *links[2];
+  const Device& gps = *links[3];
+  for (const Device* link : links) {
+    EXPECT_EQ(link->health().state, DeviceState::kOffline);
+  }
+  navigation.start(now);
+  EXPECT_EQ(dvl.health().state, DeviceState::kStarting);
+  EXPECT_STREQ(dvl.health().reason, "no dvl message yet");
+  sensors.gps_on = false;
+  tick();
+  for (const Device* link : {&ins, &dvl, &pressure}) {
+    EXPECT_EQ(link->health().state, DeviceState::kOk) << link->name();
+    EXPECT_DOUBLE_EQ(link->health().last_feedback, now);
+  }
+  EXPECT_EQ(gps.health().state, DeviceState::kStarting);
+  EXPECT_STREQ(gps.health().reason, "no gps message yet");
+  sensors.gps_on = true;
+  tick();
+  EXPECT_EQ(gps.health().state, DeviceState::kOk);
+
+  sensors.dvl_on = false;
+  tick(49);
+  EXPECT_EQ(dvl.health().state, DeviceState::kOk);
+  tick(2);
+  EXPECT_EQ(dvl.health().state, DeviceState::kFault);
+  EXPECT_STREQ(dvl.health().reason, "no dvl message within its timeout");
+  EXPECT_EQ(navigation.health().state, DeviceState::kOk);  // the navigation goes on
+  sensors.dvl_on = true;
+  tick();
+  EXPECT_EQ(dvl.health().state, DeviceState::kOk);
+
+  sensors.depth_on = false;
+  tick(99);
+  EXPECT_EQ(pressure.health().state, DeviceState::kOk);
+  tick(2);
+  EXPECT_EQ(pressure.health().state, DeviceState::kFault);
+  EXPECT_STREQ(pressure.health().reason, "no pressure message within its timeout");
+  sensors.depth_on = true;
+
+  sensors.gps_on = false;
+  tick(299);
+  EXPECT_EQ(gps.health().state, DeviceState::kOk);
+  tick(2);
+  EXPECT_EQ(gps.health().state, DeviceState::kFault);
+  EXPECT_STREQ(gps.health().reason, "no gps message within its timeout");
+  sensors.gps_on = true;
+  tick();
+  EXPECT_EQ(gps.health().state, DeviceState::kOk);
+  EXPECT_EQ(pressure.health().state, DeviceState::kOk);
+
+  navigation.stop();
+  for (const Device* link : links) {
+    EXPECT_EQ(link->health().state, DeviceState::kOffline) << link->name();
+  }
+}
+
+// The INS's attitude output alone keeps the ins heard; losing both of its
+// outputs faults the ins alone, however long the aiding waits for an IMU
+// sample (the other sensors stay heard).
+TEST_F(Fixture, ALostInsFaultsTheInsAlone) {
+  const std::vector<const Device*> links = navigation.sensors();
+  navigation.start(now);
+  tick(10);
+  sensors.imu_on = false;
+  tick(50);
+  EXPECT_EQ(links[0]->health().state, DeviceState::kOk);  // its attitude output
+  EXPECT_EQ(navigation.health().state, DeviceState::kFault);
+  sensors.attitude_on = false;
+  tick(500);
+  EXPECT_EQ(links[0]->health().state, DeviceState::kFault);
+  EXPECT_STREQ(links[0]->health().reason, "no ins message within its timeout");
+  for (std::size_t i = 1; i < links.size(); ++i) {
+    EXPECT_EQ(links[i]->health().state, DeviceState::kOk) << links[i]->name();
+  }
+}
+
+// A DVL without bottom lock and a GPS without a fix still send: their links
+// are ok. Neither is fused: the DVL's velocity is missing aiding, the fix is
+// counted as no fix, neither accepted nor rejected.
+TEST_F(Fixture, ADvlWithoutBottomLockAndAGpsWithoutAFixAreHeardNotFused) {
+  const std::vector<const Device*> links = navigation.sensors();
+  navigation.start(now);
+  tick(10);
+  sensors.dvl_lock = false;
+  tick(300);
+  EXPECT_EQ(links[1]->health().state, DeviceState::kOk);
+  EXPECT_EQ(links[3]->health().state, DeviceState::kOk);
+  EXPECT_NE(navigation.sample().missing_aiding & (1u << 2), 0u);
+  EXPECT_NE(navigation.sample().missing_aiding & (1u << 4), 0u);
+  const auto position = static_cast<int>(navigation::Aiding::kPosition);
+  EXPECT_EQ(navigation.counters().accepted[position], 0u);
+  EXPECT_EQ(navigation.counters().outliers[position], 0u);
+  EXPECT_GE(navigation.counters().no_fix, 300u);
+  EXPECT_GE(navigation.counters().no_bottom_lock, 300u);
+  EXPECT_NEAR(navigation.sample().position.head<2>().norm(), 0.0, 0.1);  // not (500, -300)
 }
 
 TEST_F(Fixture, UnknownRequiredSourcesAreNamedInTheError) {

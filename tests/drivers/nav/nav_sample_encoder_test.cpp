@@ -92,6 +92,23 @@ TEST(NavSampleEncoder, TheWireTimeIsTheTimeOfDayOfTheSentencesAndTheEnsemble) {
   EXPECT_DOUBLE_EQ(ensemble.fixed.beam_angle_deg, 30.0);  // the configured one
 }
 
+// A sample without a fix goes on the wire as a receiver without one sends
+// it: GGA quality 0, no position; the drivers read it back as no fix.
+TEST(NavSampleEncoder, AFixlessSampleIsAGgaOfQualityZeroWithoutPosition) {
+  NavSampleEncoder encoder(sensors());
+  EncodedNavSample e;
+  navigation::PositionFixSample none;
+  none.position = Eigen::Vector3d(10.0, 20.0, 0.0);
+  none.fix = false;
+  const double t = 3600.0 * 13 + 60.0 * 7 + 9.25;
+  ASSERT_TRUE(encoder.encodeAiding(t, AidingSample{none}, e));
+  EXPECT_EQ(e.stream, NavStream::kGps);
+  EXPECT_EQ(text(e).substr(0, 34), "$GPGGA,130709.250,,,,,0,00,,,,,,,*");
+  NmeaFramer framer;
+  NmeaGga gga;
+  EXPECT_EQ(decodeGga(sentence(framer, e), gga), NmeaDecode::kNoFix);
+}
+
 TEST(NavSampleEncoder, EnsemblesAreNumberedInOrder) {
   NavSampleEncoder encoder(sensors());
   EncodedNavSample e;

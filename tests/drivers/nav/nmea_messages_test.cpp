@@ -124,6 +124,25 @@ TEST(NmeaMessages, EncodedSentencesDecodeToTheSameValues) {
   EXPECT_NEAR(rb.latitude_deg, 41.5, 1e-9);
 }
 
+// Without a fix a receiver sends the time, quality 0 and the satellites,
+// the position, HDOP and altitude fields empty; it decodes as no fix.
+TEST(NmeaMessages, AGgaWithoutAFixIsWrittenWithEmptyPositionFields) {
+  NmeaFramer framer;
+  std::array<char, 160> buffer{};
+  NmeaGga g;
+  g.utc_seconds = 3600.0 * 9 + 60 * 27 + 25.5;
+  g.latitude_deg = 41.98;  // not written
+  g.quality = 0;
+  g.satellites = 3;
+  const std::size_t n = encodeGga(buffer.data(), buffer.size(), "GP", g);
+  ASSERT_GT(n, 0u);
+  EXPECT_EQ(std::string(buffer.data(), n), line("GPGGA,092725.500,,,,,0,03,,,,,,,"));
+  NmeaGga back;
+  const NmeaSentence s = parse(std::string(buffer.data(), n), framer);
+  EXPECT_EQ(s.field_count, 14u);
+  EXPECT_EQ(decodeGga(s, back), NmeaDecode::kNoFix);
+}
+
 TEST(NmeaMessages, RejectsMalformedFieldsAndReportsNoFix) {
   NmeaFramer framer;
   NmeaGga g;

@@ -59,18 +59,42 @@ TEST(NmeaNavDriver, GgaBecomesALocalHorizontalFix) {
   c.fix_stddev = 0.5;
   NmeaNavDriver driver(f.transport, f.clock, c);
   f.pipe.push(bytes("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n"));
-  f.pipe.push(bytes(line("GPGGA,123520,,,,,0,00,,,M,,M,,")));
   f.pipe.push(bytes(line("GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W")));
   driver.poll(f.queue);
   ASSERT_EQ(f.queue.size(), 1u);
   const auto& fix = std::get<navigation::PositionFixSample>(f.queue[0]);
+  EXPECT_TRUE(fix.fix);
   // 0.038 arc minutes north: about 70 m (1852 m per minute of latitude).
   EXPECT_NEAR(fix.position.x(), 0.038 * 1852.0, 0.5);
   EXPECT_NEAR(fix.position.y(), 0.0, 1e-6);
   EXPECT_FALSE(fix.has_down);
   EXPECT_DOUBLE_EQ(fix.stddev.x(), 0.45);  // 0.5 m x HDOP 0.9
-  EXPECT_EQ(driver.stats().no_fix, 1u);
+  EXPECT_EQ(driver.stats().no_fix, 0u);
   EXPECT_EQ(driver.stats().ignored, 1u);
+}
+
+// A receiver without a fix keeps sending GGA, quality 0 and the position
+// fields empty (or stale): each becomes a sample without a fix, stamped like
+// any other, so that the link is seen alive. A malformed one does not.
+TEST(NmeaNavDriver, AGgaWithoutAFixBecomesASampleWithoutAFix) {
+  Fixture f;
+  NmeaDriverConfig c;
+  c.link.latency = 0.1;
+  NmeaNavDriver driver(f.transport, f.clock, c);
+  f.pipe.push(bytes(line("GPGGA,123520,,,,,0,00,,,M,,M,,")));
+  f.pipe.push(bytes(line("GPGGA,,,,,,0,00,99.99,,,,,,")));
+  f.pipe.push(bytes(line("GPGGA,123521,4807.038,N,01131.000,E,0,00,,,M,,M,,")));
+  f.pipe.push(bytes(line("GPGGA,123522,,,,,x,00,,,M,,M,,")));
+  driver.poll(f.queue);
+  ASSERT_EQ(f.queue.size(), 3u);
+  for (std::size_t i = 0; i < f.queue.size(); ++i) {
+    const auto& none = std::get<navigation::PositionFixSample>(f.queue[i]);
+    EXPECT_FALSE(none.fix);
+    EXPECT_DOUBLE_EQ(none.stamp, 49.9);
+  }
+  EXPECT_EQ(driver.stats().no_fix, 3u);
+  EXPECT_EQ(driver.stats().samples, 3u);
+  EXPECT_EQ(driver.stats().malformed, 1u);
 }
 
 TEST(NmeaNavDriver, DepthFromDptAndFromPressure) {

@@ -131,12 +131,12 @@ TEST(SimNavigationSensors, ErrorFreeSensorsGiveTheTruthBackThroughTheFilter) {
 }
 
 // Each sensor delivers at its rate: INS 100 Hz (IMU and attitude), DVL 8 Hz,
-// pressure 5 Hz, and no GPS at depth.
+// pressure 5 Hz, and the GPS 1 Hz, without a fix at depth.
 TEST(SimNavigationSensors, DeliversEachSensorAtItsRate) {
   Simulator sim(model(), defaultPlant(), defaultScenario());
   ImuQueue imu;
   AidingQueue aiding;
-  int imu_samples = 0, attitude = 0, dvl = 0, depth = 0, gps = 0;
+  int imu_samples = 0, attitude = 0, dvl = 0, depth = 0, gps = 0, gps_fixes = 0;
   for (int i = 0; i < 1000; ++i) {
     imu.clear();
     aiding.clear();
@@ -146,7 +146,10 @@ TEST(SimNavigationSensors, DeliversEachSensorAtItsRate) {
       attitude += std::holds_alternative<navigation::AttitudeSample>(aiding[k]);
       dvl += std::holds_alternative<navigation::DvlSample>(aiding[k]);
       depth += std::holds_alternative<navigation::DepthSample>(aiding[k]);
-      gps += std::holds_alternative<navigation::PositionFixSample>(aiding[k]);
+      if (const auto* fix = std::get_if<navigation::PositionFixSample>(&aiding[k])) {
+        ++gps;
+        gps_fixes += fix->fix;
+      }
     }
     sim.step(kTick);
   }
@@ -156,7 +159,52 @@ TEST(SimNavigationSensors, DeliversEachSensorAtItsRate) {
   EXPECT_NEAR(attitude, 1000, 2);
   EXPECT_NEAR(dvl, 80, 1);
   EXPECT_NEAR(depth, 50, 1);
-  EXPECT_EQ(gps, 0);
+  EXPECT_NEAR(gps, 10, 1);
+  EXPECT_EQ(gps_fixes, 0);
+}
+
+// Under water the GPS receiver keeps reporting at its 1 Hz, without a fix;
+// a dropout cuts its wire: nothing at all while it lasts. The navigation
+// hears it (its gps link ok) and fuses none of it.
+TEST(SimNavigationSensors, TheGpsReportsNoFixUnderWaterAndNothingWhileItsLinkIsDown) {
+  Scenario scenario = defaultScenario();
+  scenario.initial_pose.translation().z() = 3.5;  // the antenna 2.7 m deep, rising slowly
+  Fault dropout;
+  dropout.type = FaultType::kDropout;
+  dropout.device = SimDevice::kGps;
+  dropout.start = 4.0;
+  dropout.end = 8.0;
+  scenario.faults = {dropout};
+  Dive dive(scenario, defaultPlant(), DriverSettings{});
+  const std::vector<const Device*> links = dive.navigation.sensors();
+  ASSERT_EQ(links.size(), 4u);
+  const Device& gps = *links[3];
+  ASSERT_STREQ(gps.name(), "gps");
+  const Eigen::VectorXd no_thrust = Eigen::VectorXd::Zero(6);
+  const auto run_to = [&](double t) {
+    while (dive.sim.clock().now() < t - 1e-9) {
+      dive.tick(no_thrust);
+    }
+  };
+  run_to(3.95);
+  EXPECT_EQ(gps.health().state, DeviceState::kOk) << gps.health().reason;
+  const std::uint64_t no_fix_before = dive.navigation.counters().no_fix;
+  EXPECT_NEAR(static_cast<double>(no_fix_before), 4.0, 1.0);  // 1 Hz
+  run_to(7.5);                                                // 3.5 s without a message
+  EXPECT_EQ(gps.health().state, DeviceState::kFault);
+  EXPECT_STREQ(gps.health().reason, "no gps message within its timeout");
+  EXPECT_LE(dive.navigation.counters().no_fix, no_fix_before + 1);  // one still in flight
+  run_to(10.0);
+  EXPECT_EQ(gps.health().state, DeviceState::kOk) << gps.health().reason;
+  EXPECT_GT(dive.navigation.counters().no_fix, no_fix_before + 1);
+  const auto position = static_cast<int>(navigation::Aiding::kPosition);
+  EXPECT_EQ(dive.navigation.counters().accepted[position], 0u);
+  EXPECT_EQ(dive.navigation.counters().outliers[position], 0u);
+  for (const Device* other : {links[0], links[1], links[2]}) {
+    EXPECT_EQ(other->health().state, DeviceState::kOk) << other->name();
+  }
+  // Still under water (else fixes would be due).
+  EXPECT_GT(dive.sim.plant().state().position.z(), 1.0);
 }
 
 // Samples arrive after the sensor's true latency and are stamped, as a

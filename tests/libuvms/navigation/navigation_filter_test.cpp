@@ -370,6 +370,39 @@ TEST(NavigationFilter, SamplesOlderThanTheHistoryAreCountedNotFused) {
   EXPECT_EQ(filter.counters().too_old[static_cast<int>(Aiding::kDepth)], 1u);
 }
 
+// A receiver without a fix (GGA quality 0) still sends: its sample is
+// counted as such, neither accepted nor rejected, and moves nothing, however
+// far off its meaningless position is.
+TEST(NavigationFilter, PositionSamplesWithoutAFixAreCountedNotFused) {
+  const NavigationFilterConfig config = testConfig();
+  SimulatedDive a(config, 3), b(config, 3);
+  NavigationFilter clean(config), fixless(config);
+  const ErrorCovariance p0 = initialCovariance(config);
+  clean.initialize(0.0, a.truth, p0);
+  fixless.initialize(0.0, b.truth, p0);
+  NavigationEstimate out_clean, out_fixless;
+  for (int k = 1; k <= 100; ++k) {
+    tick(clean, a, k, Feeds{}, out_clean);
+    tick(fixless, b, k, Feeds{}, out_fixless);
+  }
+  PositionFixSample none = b.fix(0.25);
+  a.fix(0.25);  // the same draws in both dives
+  none.position.x() += 50.0;
+  none.fix = false;
+  const AidingSample s = none;
+  fixless.update({b.step(kDt), &s, 1}, out_fixless);
+  clean.update({a.step(kDt), nullptr, 0}, out_clean);
+  const auto position = static_cast<int>(Aiding::kPosition);
+  EXPECT_EQ(fixless.counters().no_fix, 1u);
+  EXPECT_EQ(fixless.counters().accepted[position], 0u);
+  EXPECT_EQ(fixless.counters().outliers[position], 0u);
+  EXPECT_EQ(fixless.counters().too_old[position], 0u);
+  EXPECT_EQ(fixless.counters().slot_full[position], 0u);
+  EXPECT_TRUE(out_fixless.status.missing[position]);
+  EXPECT_NEAR((out_fixless.state.position - out_clean.state.position).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((out_fixless.covariance - out_clean.covariance).norm(), 0.0, 1e-12);
+}
+
 TEST(NavigationFilter, GyrocompassHeadingReplacesTheAhrsAttitude) {
   // Without AHRS attitude, true heading ($--HDT) fixes yaw and the DVL the
   // tilt (through the velocity that gravity would otherwise build up).
