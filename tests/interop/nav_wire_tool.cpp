@@ -8,7 +8,8 @@
 //   nav_wire_tool HARDWARE NAVIGATION SECONDS
 //       -> one JSON object: the device's state and reason, when it first was
 //          ok, the last estimate (position, roll/pitch/heading, body
-//          velocity), and every stream's driver counters.
+//          velocity), every stream's driver counters and every sensor
+//          link's state (the device's sensors()).
 
 #include <chrono>
 #include <cmath>
@@ -66,6 +67,13 @@ int run(const std::string& hardware, const std::string& navigation_file, double 
                   static_cast<unsigned long long>(counters.items[k].value));
     }
     std::printf("}");
+  }
+  std::printf("}, \"sensors\": {");
+  first = true;
+  for (const Device* link : device.sensors()) {
+    std::printf("%s\"%s\": \"%s\"", first ? "" : ", ", link->name(),
+                toString(link->health().state));
+    first = false;
   }
   std::printf("}}\n");
   device.stop();

@@ -492,8 +492,12 @@ def test_navigation_sensors_stream_their_formats_on_their_ptys(emulator_factory,
     assert abs(depths[0] - sensor_start) < 0.1, depths
     assert all(sensor_start - 0.5 < d < sensor_start + 0.05 for d in depths), depths
 
-    # GPS: the antenna is under water, so no fix and not a byte.
-    assert len(data["gps"]) == 0
+    # GPS: the antenna is under water: the receiver reports at its 1 Hz
+    # ([SCN] gps rate), without a fix (quality 0, the position fields empty).
+    gps = [pynmea2.parse(line, check=True) for line in sentences(data["gps"])]
+    assert 0.6 * 1 * seconds < len(gps) < 1.3 * 1 * seconds + 1, len(gps)
+    assert all(isinstance(m, pynmea2.GGA) for m in gps)
+    assert all(m.gps_qual == 0 and m.lat == "" and m.lon == "" for m in gps), gps
 
     # DVL: PD0 ensembles at 8 Hz ([SCN] dvl rate) read in dolfyn: bottom
     # lock at the seabed 5 m down, from the head 0.44 m below base_link.
@@ -528,10 +532,13 @@ def test_our_drivers_read_the_emulated_navigation_and_cp_meter(emulator_factory)
     assert START_DEPTH - 0.6 < out["position"][2] < START_DEPTH + 0.05, out  # base_link, rising
     assert abs(angle_difference(math.degrees(out["rpy"][2]), 90.0)) < 3.0, out
     assert max(abs(v) for v in out["velocity"]) < 0.15, out
-    for name in ("imu", "dvl", "ahrs", "depth"):
+    for name in ("imu", "dvl", "ahrs", "depth", "gps"):
         counters = out["streams"][name]
         assert counters["samples"] > 0, (name, counters)
         assert counters.get("bad_checksum", 0) == 0, (name, counters)
+    # Under water every GGA is without a fix; every sensor's link is heard.
+    assert out["streams"]["gps"]["no_fix"] == out["streams"]["gps"]["samples"], out
+    assert out["sensors"] == {"ins": "ok", "dvl": "ok", "pressure": "ok", "gps": "ok"}, out
 
     link = emulator.ports["streams"]["cp_meter"]["link"]
     meter = subprocess.run([os.environ["UVMS_CP_METER_TOOL"], "read", link, "20", "10"],
@@ -550,7 +557,7 @@ def test_our_drivers_read_the_emulated_navigation_and_cp_meter(emulator_factory)
     streams = {s["name"]: s for s in stats["streams"]}
     assert set(streams) == {"imu", "dvl", "ahrs", "gps", "depth", "cp_meter"}
     assert streams["dvl"]["samples"] > 0 and streams["dvl"]["bytes"] > 0
-    assert streams["gps"]["samples"] == 0
+    assert streams["gps"]["samples"] > 0 and streams["gps"]["bytes"] > 0  # without a fix
 
 
 def test_a_silenced_dvl_stops_its_bytes(emulator_factory, tmp_path):
