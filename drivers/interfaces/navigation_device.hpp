@@ -33,8 +33,11 @@ class NavigationDevice : public Device {
  public:
   virtual const NavigationSample& sample() const noexcept = 0;
   /// The sensors behind the navigation, each a Device whose health is its
-  /// link's (called at construction time, never in the tick).
-  virtual std::vector<const Device*> sensors() const { return {}; }
+  /// link's (heard within its timeout or not), so that a lost sensor is
+  /// named; the navigation drives them, their own start, update and stop do
+  /// nothing. They live as long as the navigation. Called at construction
+  /// time (it allocates), never in the tick. Default: none.
+  [[nodiscard]] virtual std::vector<const Device*> sensors() const { return {}; }
 };
 
 }  // namespace uvms::drivers
