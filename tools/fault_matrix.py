@@ -23,7 +23,8 @@ Writes into --out (default build/ci/fault_matrix): each cell's summary, log
 and output, matrix.json (every cell and every criterion) and matrix.md (the
 table). With --docs FILE the table replaces the part of FILE between the
 markers BEGIN_MARK and END_MARK, stamped with the commit it ran on. Exit
-status 0 when every cell ended safe, 1 otherwise, 2 on a usage error or a
+status 0 when every cell ended safe or broke exactly the criteria of its
+documented ENVELOPE entry, 1 otherwise, 2 on a usage error or a
 nominal run that went wrong. With --from, nothing runs: the table is made
 again from the matrix.json of earlier runs (e.g. one per variant, run apart).
 
@@ -331,6 +332,23 @@ def judge(cell, run, log):
     return c
 
 
+# The envelope: cells that no policy can bring to the criteria, each with
+# the criteria it breaks and why. The criteria are not moved for them; the
+# table calls them UNSAFE (envelope), and the ctest holds each to exactly
+# its documented breaks, so that it fails both when the cell gets worse
+# (another criterion broken: a tear-off, a crash, a short log) and when it
+# comes to meet the criteria (then it leaves the envelope).
+ENVELOPE = {
+    ("piston", "probe"): (
+        ("at the surface or floated up to it", "magnet free of the structure",
+         "arms folded (but a lost arm)"),
+        "the piston is the only actuator that can release a permanent magnet; lost while "
+        "the magnet holds, the vehicle stays on the structure, probe withdrawn, the ECA "
+        "holding the magnet, every release attempt reported (docs/reliability.md, "
+        "\"Safe state per phase\"): tearing it off with the thrusters is what the "
+        "criteria forbid"),
+}
+
 # The criteria about the run's record rather than the vehicle: a cell that
 # breaks only these ended safe but is not reported as it must be.
 RECORD_CRITERIA = ("log complete", "fault in the log", "fault named in the summary with its phase")
@@ -350,6 +368,21 @@ def verdict(run, criteria):
     if all(name in RECORD_CRITERIA for name in failed):
         return "UNREPORTED"
     return "UNSAFE"
+
+
+def in_envelope(record):
+    """Does the cell break exactly the criteria its ENVELOPE entry documents
+    (and is it in the envelope at all)?"""
+    entry = ENVELOPE.get((record["cell"]["device"], record["cell"]["phase"]))
+    if entry is None or record["cell"]["variant"] != "lost":
+        return False
+    failed = {name for name, (ok, _) in record["criteria"].items() if not ok}
+    return failed == set(entry[0])
+
+
+def accepted(record):
+    """Ended safe, or broke exactly its documented envelope."""
+    return record["verdict"] in ENDED_SAFE or in_envelope(record)
 
 
 def broken(record):
@@ -381,6 +414,8 @@ def cell_text(record):
     if record["verdict"] in ENDED_SAFE:
         return record["verdict"]
     codes = [SHORT[name] for name, (ok, _) in record["criteria"].items() if not ok]
+    if in_envelope(record):
+        return "**UNSAFE** (envelope): " + ", ".join(codes)
     ended = ""
     if record["verdict"] == "UNREPORTED":
         ended = " (" + ("survived" if record["run"]["summary"]["outcome"] == "succeeded"
@@ -413,9 +448,11 @@ def markdown(records, windows, wall, jobs, commit):
     by_key = {(r["cell"]["device"], r["cell"]["phase"], r["cell"]["variant"]): r for r in records}
     safe = sum(1 for r in records if r["verdict"] in ENDED_SAFE)
     unreported = sum(1 for r in records if r["verdict"] == "UNREPORTED")
+    envelope = sum(1 for r in records if in_envelope(r))
     cpu = sum(r["run"]["cpu"] for r in records)
     lines.append(f"Outcome on {commit}: {safe} of {len(records)} cells ended safe and "
-                 f"reported, {unreported} more ended safe but unreported; "
+                 f"reported, {unreported} more ended safe but unreported, {envelope} "
+                 f"broke exactly the criteria of the documented envelope; "
                  f"{len(records)} runs in {wall:.0f} s wall, {jobs} at a time, "
                  f"{cpu:.0f} s of CPU (mission time {min(mission_times(records)):.0f}-"
                  f"{max(mission_times(records)):.0f} s).")
@@ -438,8 +475,11 @@ def markdown(records, windows, wall, jobs, commit):
     if unsafe:
         lines += ["", "Cells that broke a criterion, and how (from their summaries and logs):", ""]
         for r in unsafe:
+            why = ""
+            if in_envelope(r):
+                why = " Envelope: " + ENVELOPE[(r["cell"]["device"], r["cell"]["phase"])][1] + "."
             lines.append(f"* `{cell_name(r['cell'])}` (fault at {r['cell']['start']} s): "
-                         + "; ".join(broken(r)))
+                         + "; ".join(broken(r)) + why)
     return "\n".join(lines) + "\n"
 
 
@@ -492,7 +532,7 @@ def from_runs(sources, out, docs):
     print(table)
     if docs:
         update_docs(docs, table)
-    return 0 if all(r["verdict"] in ENDED_SAFE for r in records) else 1
+    return 0 if all(accepted(r) for r in records) else 1
 
 
 def main(argv=None):
@@ -537,7 +577,7 @@ def main(argv=None):
     print(table)
     if args.docs:
         update_docs(args.docs, table)
-    return 0 if all(r["verdict"] in ENDED_SAFE for r in records) else 1
+    return 0 if all(accepted(r) for r in records) else 1
 
 
 if __name__ == "__main__":

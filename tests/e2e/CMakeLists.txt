@@ -35,9 +35,8 @@ endif()
 # The fault matrix (issue 21; label faults): every simulated device lost
 # 30 % into every phase, one test per cell, two missions at a time
 # (docs/reliability.md, "The fault matrix"). tools/fault_matrix.py runs the
-# same cells and writes the table. Not in CI's run yet (the ci test preset
-# excludes the label): cells still fail, and a red gate would land nothing;
-# `ctest --preset ci -L faults` runs it.
+# same cells and writes the table. In CI's run; `ctest --preset ci -L faults`
+# runs it alone.
 uvms_pytest(e2e_fault_matrix FILE test_fault_matrix.py LABELS faults)
 if(TEST e2e_fault_matrix)
   set_property(TEST e2e_fault_matrix APPEND PROPERTY ENVIRONMENT

@@ -281,7 +281,11 @@ def test_default_mission_log_holds_every_channel_at_its_rate(default_run):
     health = [m for channel, _, m in events if channel == prefix + "HEALTH"]
     assert not any(m.latched or m.change == "latched" for m in health)
     assert {m.device for m in health if m.state == "ok"} >= {
-        "eca", "bravo", "piston", "thrusters", "ft_sensor", "navigation"}
+        "eca", "bravo", "piston", "thrusters", "ft_sensor", "navigation",
+        "ins", "dvl", "pressure", "gps"}
+    # The watched-only sensors stayed ok too: none reported a fault.
+    assert not any(m.state == "fault" for m in health), [
+        (m.device, m.reason) for m in health if m.state == "fault"]
     # Periodic messages are stamped with the mission clock at their rate.
     stamps = [utime for channel, utime, _ in events if channel == prefix + "VEHICLE_STATE"]
     steps = {b - a for a, b in zip(stamps, stamps[1:])}

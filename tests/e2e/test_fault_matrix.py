@@ -3,7 +3,8 @@ lost for good 30 % into every phase of the CP survey, one test per cell
 (`test_a_device_lost_in_a_phase_ends_safe[bravo-probe]`).
 
 The cells, their placement and their judgement are tools/fault_matrix.py's
-(`make_cells`, `run_matrix`, `judge`), so that this test and the table of
+(`make_cells`, `run_matrix`, `judge`, `ENVELOPE`: the cell no policy can
+bring to the criteria is held to exactly its documented breaks), so that this test and the table of
 docs/reliability.md ("The fault matrix") say the same; the criteria are
 written there with their reasons and were fixed before the first run. The
 fault times come from the default mission run here first, never from a
@@ -80,6 +81,15 @@ def test_a_device_lost_in_a_phase_ends_safe(matrix, device, phase):
     assert record["verdict"] != "misplaced", (
         f"{device} lost at {record['cell']['start']} s did not begin in {phase}: "
         f"{record['criteria']['fault began in its phase'][1]} (the phase times moved?)")
+    if (device, phase) in fault_matrix.ENVELOPE:
+        documented, why = fault_matrix.ENVELOPE[(device, phase)]
+        failed = [name for name, (ok, _) in record["criteria"].items() if not ok]
+        assert set(failed) == set(documented), (
+            f"{device} lost at {record['cell']['start']} s in {phase}, a cell of the "
+            f"documented envelope ({why}), broke {failed}, not exactly {list(documented)}:\n  "
+            + "\n  ".join(fault_matrix.broken(record))
+            + f"\nsummary {run['summary_path']}, log {run['log_path']}")
+        return
     assert record["verdict"] in fault_matrix.ENDED_SAFE, (
         f"{device} lost at {record['cell']['start']} s in {phase} broke a criterion "
         f"({record['verdict']}):\n  "

@@ -38,6 +38,16 @@ struct Pipeline : ::testing::Test {
     }
   }
   TaskPrioritySolver& solver() { return pipeline.taskPriority().solver(); }
+  /// Docks with the piston read fully out; returns that extension [m].
+  double dockWithThePistonOut() {
+    JointControlStage& joints = pipeline.jointControl();
+    const double extended = joints.pistonJoint().upper;
+    EXPECT_TRUE(joints.commandPiston(extended));
+    vehicle.piston.feedback_.position[0] = extended;
+    tick();
+    pipeline.setAnchored(true);
+    return extended;
+  }
   const TaskRoles& roles() { return pipeline.taskPriority().roles(); }
 };
 
@@ -267,12 +277,7 @@ TEST_F(Pipeline, TheDriftSinceAnchoringIsTheUncertaintyGatheredSinceThen) {
 // wait for the lost piston; a reading just short of it, then the loss,
 // leaves the vehicle attached.
 TEST_F(Pipeline, APistonReadFiveMillimetresBehindItsAnchoredPositionHasReleased) {
-  JointControlStage& joints = pipeline.jointControl();
-  const double extended = joints.pistonJoint().upper;
-  ASSERT_TRUE(joints.commandPiston(extended));
-  vehicle.piston.feedback_.position[0] = extended;
-  tick();
-  pipeline.setAnchored(true);
+  const double extended = dockWithThePistonOut();
   pipeline.setAnchored(false);
   ASSERT_TRUE(pipeline.state().attached);
   vehicle.piston.feedback_.position[0] = extended - 0.0045;
@@ -287,16 +292,11 @@ TEST_F(Pipeline, APistonReadFiveMillimetresBehindItsAnchoredPositionHasReleased)
 }
 
 TEST_F(Pipeline, APistonLostBeforeItWasReadBehindItsGapLeavesTheVehicleAttached) {
-  JointControlStage& joints = pipeline.jointControl();
-  const double extended = joints.pistonJoint().upper;
-  ASSERT_TRUE(joints.commandPiston(extended));
-  vehicle.piston.feedback_.position[0] = extended;
-  tick();
-  pipeline.setAnchored(true);
+  const double extended = dockWithThePistonOut();
   vehicle.piston.feedback_.position[0] = extended - 0.004;
   tick();
   vehicle.piston.health_.state = drivers::DeviceState::kFault;
-  vehicle.piston.feedback_.position[0] = joints.pistonJoint().lower;
+  vehicle.piston.feedback_.position[0] = pipeline.jointControl().pistonJoint().lower;
   tick();
   EXPECT_TRUE(pipeline.state().attached);
 }

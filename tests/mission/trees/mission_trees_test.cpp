@@ -34,21 +34,42 @@ TEST(MissionTrees, TheSurveyBuildsWithTheMissionNodes) {
   EXPECT_GT(tree->nodes().size(), 60U);
 }
 
-TEST(MissionTrees, ALocalizationFailureRunsTheAbortAndFails) {
+/// The whole survey tree against a fake robot whose trajectories finish at
+/// once, near the surface; the tree ticks at 10 Hz.
+struct Survey : ::testing::Test {
   testing::FakeRobot robot;
   ManualClock clock;
   bt::NodeFactory factory;
-  registerMissionNodes(factory);
-  const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
+  std::unique_ptr<bt::Tree> tree;
+
+  void SetUp() override {
+    registerMissionNodes(factory);
+    tree = bt::loadTree(kTree, factory, clock, robot.bindings());
+    robot.trajectory_on_start = Progress::kSucceeded;
+    robot.vehicle.translation() << 0, 0, 0.2;  // already near the surface
+  }
+  /// Ticks until the tree ends or `max_ticks`; `before(tick)` runs before
+  /// each tick. Returns the status and the number of ticks.
+  template <class Before>
+  std::pair<Status, int> run(int max_ticks, Before before) {
+    Status status = Status::Running;
+    int ticks = 0;
+    for (; ticks < max_ticks && status == Status::Running; ++ticks) {
+      clock.advance(0.1);
+      before(ticks);
+      status = tree->tick();
+    }
+    return {status, ticks};
+  }
+  std::pair<Status, int> run(int max_ticks) {
+    return run(max_ticks, [](int) {});
+  }
+};
+
+TEST_F(Survey, ALocalizationFailureRunsTheAbortAndFails) {
   robot.localization_on_start = Progress::kFailed;
   robot.fix.failure = "no markers";
-  robot.trajectory_on_start = Progress::kSucceeded;
-  robot.vehicle.translation() << 0, 0, 0.2;  // already near the surface
-  Status status = Status::Running;
-  for (int tick = 0; tick < 200 && status == Status::Running; ++tick) {
-    clock.advance(0.1);
-    status = tree->tick();
-  }
+  const auto [status, ticks] = run(200);
   EXPECT_EQ(status, Status::Failure);
   EXPECT_EQ(robot.localizations, 3);  // RetryUntilSuccessful(3)
   ASSERT_GE(robot.phases.size(), 2U);
@@ -61,22 +82,10 @@ TEST(MissionTrees, ALocalizationFailureRunsTheAbortAndFails) {
 // Free-swimming (not attached) with the piston's device lost: the abort's
 // release has nothing to undo and goes on at once, so the arms fold and the
 // vehicle surfaces without waiting for the piston.
-TEST(MissionTrees, APistonLostWhileFreeSwimmingDoesNotHoldUpTheFoldAndTheAscent) {
-  testing::FakeRobot robot;
-  ManualClock clock;
-  bt::NodeFactory factory;
-  registerMissionNodes(factory);
-  const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
+TEST_F(Survey, APistonLostWhileFreeSwimmingDoesNotHoldUpTheFoldAndTheAscent) {
   robot.latched["eca_piston"] = "heartbeat lost";
   robot.piston = 0.08;
-  robot.trajectory_on_start = Progress::kSucceeded;
-  robot.vehicle.translation() << 0, 0, 0.2;
-  Status status = Status::Running;
-  int ticks = 0;
-  for (; ticks < 1000 && status == Status::Running; ++ticks) {
-    clock.advance(0.1);
-    status = tree->tick();
-  }
+  const auto [status, ticks] = run(1000);
   EXPECT_EQ(status, Status::Failure);
   EXPECT_DOUBLE_EQ(robot.piston_command, -1.0);
   EXPECT_THAT(robot.cleared, ::testing::IsEmpty());
@@ -91,23 +100,11 @@ TEST(MissionTrees, APistonLostWhileFreeSwimmingDoesNotHoldUpTheFoldAndTheAscent)
 // (the Bravo folds) and each of the three release attempts waits for the piston in vain
 // (ClearFault's 10 s), so the magnet is never commanded, the recovery fails
 // there and the ECA is not folded with the vehicle still on the structure.
-TEST(MissionTrees, ALatchedFaultAbortsAtOnceAndAReleaseThatCannotActIsRetriedThenFails) {
-  testing::FakeRobot robot;
-  ManualClock clock;
-  bt::NodeFactory factory;
-  registerMissionNodes(factory);
-  const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
+TEST_F(Survey, ALatchedFaultAbortsAtOnceAndAReleaseThatCannotActIsRetriedThenFails) {
   robot.latched["eca_piston"] = "heartbeat lost";
   robot.piston = 0.08;
   robot.attached = true;
-  robot.trajectory_on_start = Progress::kSucceeded;
-  robot.vehicle.translation() << 0, 0, 0.2;
-  Status status = Status::Running;
-  int ticks = 0;
-  for (; ticks < 1000 && status == Status::Running; ++ticks) {
-    clock.advance(0.1);
-    status = tree->tick();
-  }
+  const auto [status, ticks] = run(1000);
   EXPECT_EQ(status, Status::Failure);
   EXPECT_EQ(robot.localizations, 0);
   EXPECT_THAT(robot.phases, ::testing::ElementsAre("abort"));
@@ -122,28 +119,18 @@ TEST(MissionTrees, ALatchedFaultAbortsAtOnceAndAReleaseThatCannotActIsRetriedThe
 // The same, with the piston's device reporting ok again during the second
 // attempt: its latch is cleared, the magnet retracts, the arms fold and the
 // vehicle surfaces; the mission still fails (a phase failed).
-TEST(MissionTrees, AReleaseRetriedAfterThePistonRecoversFoldsAndSurfaces) {
-  testing::FakeRobot robot;
-  ManualClock clock;
-  bt::NodeFactory factory;
-  registerMissionNodes(factory);
-  const auto tree = bt::loadTree(kTree, factory, clock, robot.bindings());
+TEST_F(Survey, AReleaseRetriedAfterThePistonRecoversFoldsAndSurfaces) {
   robot.latched["eca_piston"] = "heartbeat lost";
   robot.piston = 0.08;
   robot.attached = true;
-  robot.trajectory_on_start = Progress::kSucceeded;
-  robot.vehicle.translation() << 0, 0, 0.2;
-  Status status = Status::Running;
-  for (int tick = 0; tick < 1000 && status == Status::Running; ++tick) {
-    clock.advance(0.1);
+  const auto [status, ticks] = run(1000, [&](int tick) {
     if (tick == 150) {
       robot.reports_ok["eca_piston"] = true;
     }
     if (robot.piston_command == 0.0) {
       robot.piston = 0.0;
     }
-    status = tree->tick();
-  }
+  });
   EXPECT_EQ(status, Status::Failure);
   EXPECT_THAT(robot.cleared, ::testing::ElementsAre("eca_piston"));
   EXPECT_DOUBLE_EQ(robot.piston_command, 0.0);
