@@ -222,7 +222,7 @@ void MissionMonitor::recordMagnetEvent(double time, std::string type, double ten
 
 void MissionMonitor::recordHealthEvent(double time, std::string_view device, bool latches,
                                        mission::HealthChange change, drivers::DeviceState state,
-                                       std::string_view reason) {
+                                       std::string_view reason, double last_feedback) {
   // A latched fault stays open until the mission clears it; a watched-only
   // one until the device reports ok again.
   const auto open = [&]() -> FaultRecord* {
@@ -236,14 +236,16 @@ void MissionMonitor::recordHealthEvent(double time, std::string_view device, boo
   const std::string name(device);
   switch (change) {
     case mission::HealthChange::kLatched:
-      summary_.faults.push_back({name, std::string(reason), time, phase_, -1.0, -1.0, true});
+      summary_.faults.push_back(
+          {name, std::string(reason), time, phase_, -1.0, -1.0, true, last_feedback});
       emit(time, MissionEventKind::kError,
            "device fault latched: " + name + ": " + std::string(reason));
       break;
     case mission::HealthChange::kReported: {
       FaultRecord* fault = open();
       if (!latches && state == drivers::DeviceState::kFault && fault == nullptr) {
-        summary_.faults.push_back({name, std::string(reason), time, phase_, -1.0, -1.0, false});
+        summary_.faults.push_back(
+            {name, std::string(reason), time, phase_, -1.0, -1.0, false, last_feedback});
         emit(time, MissionEventKind::kWarning,
              "device fault (watched, not latched): " + name + ": " + std::string(reason));
       } else if (fault != nullptr && state == drivers::DeviceState::kOk && fault->recovered < 0.0) {

@@ -61,10 +61,11 @@ class MissionMonitor final : public bt::Observer {
   /// ok again while latched, and the mission's clear, are noted on it. A
   /// device that does not latch (`latches` false: watched only) opens its
   /// record, and a warning, when it reports a fault, and closes it when it
-  /// reports ok again.
+  /// reports ok again. `last_feedback` [s] (negative: unknown) dates the
+  /// fault's start.
   void recordHealthEvent(double time, std::string_view device, bool latches,
                          mission::HealthChange change, drivers::DeviceState state,
-                         std::string_view reason);
+                         std::string_view reason, double last_feedback = -1.0);
   /// A magnet attachment or detachment at `time`.
   void recordMagnetEvent(double time, std::string type, double tension, double moment);
   /// [s] the longest CP settling window the monitor can judge the force over

@@ -98,7 +98,7 @@ void MissionRecorder::flushHealthEvents() {
     }
     monitor_.recordHealthEvent(event->time, health.name(event->device),
                                health.latches(event->device), event->change, event->state,
-                               event->reason);
+                               event->reason, event->last_feedback);
   }
 }
 

@@ -111,6 +111,7 @@ void writeSummaryJson(const MissionSummary& s, std::ostream& out) {
     json.key("device").value(f.device);
     json.key("reason").value(f.reason);
     json.key("time").value(f.time);
+    json.key("start").value(f.start >= 0.0 ? f.start : f.time);
     json.key("phase").value(f.phase);
     json.key("recovered").value(f.recovered);
     json.key("cleared").value(f.cleared);
@@ -273,6 +274,9 @@ void printSummary(const MissionSummary& s, std::ostream& out) {
   }
   for (const FaultRecord& f : s.faults) {
     out << "fault: " << f.device << ": " << f.reason << " at " << f.time << " s during " << f.phase;
+    if (f.start >= 0.0 && f.start < f.time) {
+      out << " (last heard at " << f.start << " s)";
+    }
     if (!f.latched) {
       out << " (watched, not latched)";
     }

@@ -85,6 +85,9 @@ struct FaultRecord {
   /// False for a watched-only device (the CP meter, a navigation sensor, the
   /// camera): reported, never latched, so `recovered` ends it.
   bool latched = true;
+  /// [s] when it began: the device's last valid feedback before it (a
+  /// silent device is noticed a timeout later); negative: unknown, `time`.
+  double start = -1.0;
 };
 
 /// Contacts of one collision body of the vehicle (hull part, arm link) with

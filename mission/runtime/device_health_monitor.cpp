@@ -44,7 +44,7 @@ void DeviceHealthMonitor::emit(double time, int device, HealthChange change,
                                const char* reason) noexcept {
   const Watched& watched = devices_[static_cast<std::size_t>(device)];
   ring_[static_cast<std::size_t>(count_) % ring_.size()] = {
-      time, device, change, watched.reported, reason, watched.latched};
+      time, device, change, watched.reported, reason, watched.latched, watched.last_feedback};
   ++count_;
 }
 
@@ -60,6 +60,7 @@ void DeviceHealthMonitor::update(double now) noexcept {
   for (std::size_t i = 0; i < devices_.size(); ++i) {
     Watched& watched = devices_[i];
     const drivers::DeviceHealth health = watched.device->health();
+    watched.last_feedback = health.last_feedback;
     const int index = static_cast<int>(i);
     if (!watched.seen || health.state != watched.reported) {
       watched.seen = true;

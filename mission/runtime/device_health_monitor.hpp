@@ -43,6 +43,10 @@ struct HealthEvent {
   drivers::DeviceState state = drivers::DeviceState::kOffline;  ///< reported state now
   const char* reason = "";  ///< the device's reason (static storage)
   bool latched = false;     ///< the device's latch after this event
+  /// [s] the device's last valid feedback then (DeviceHealth::last_feedback,
+  /// negative if none): a silent device's fault began there, a timeout
+  /// before the event.
+  double last_feedback = -1.0;
 };
 
 /// The devices' health over the run, with latching.
@@ -93,6 +97,7 @@ class DeviceHealthMonitor {
     const drivers::Device* device = nullptr;
     bool latches = true;
     drivers::DeviceState reported = drivers::DeviceState::kOffline;
+    double last_feedback = -1.0;
     bool seen = false;
     bool latched = false;
     const char* latched_reason = "";

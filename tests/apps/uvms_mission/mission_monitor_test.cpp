@@ -269,7 +269,7 @@ TEST(MissionMonitorTest, AWatchedOnlyDevicesFaultIsRecordedUntilItReportsOkAgain
   monitor.recordTick(tick(1.0, "dock", 0, false, 0.0));
   monitor.recordHealthEvent(1.0, "dvl", false, HealthChange::kReported, DeviceState::kOk, "ok");
   monitor.recordHealthEvent(2.0, "dvl", false, HealthChange::kReported, DeviceState::kFault,
-                            "no dvl message within its timeout");
+                            "no dvl message within its timeout", 1.5);
   monitor.recordHealthEvent(3.0, "dvl", false, HealthChange::kReported, DeviceState::kOk, "ok");
   monitor.recordHealthEvent(4.0, "dvl", false, HealthChange::kReported, DeviceState::kFault,
                             "no dvl message within its timeout");
@@ -279,6 +279,7 @@ TEST(MissionMonitorTest, AWatchedOnlyDevicesFaultIsRecordedUntilItReportsOkAgain
   EXPECT_FALSE(summary.faults[0].latched);
   EXPECT_EQ(summary.faults[0].phase, "dock");
   EXPECT_DOUBLE_EQ(summary.faults[0].time, 2.0);
+  EXPECT_DOUBLE_EQ(summary.faults[0].start, 1.5);  // last heard
   EXPECT_DOUBLE_EQ(summary.faults[0].recovered, 3.0);
   EXPECT_DOUBLE_EQ(summary.faults[1].time, 4.0);
   EXPECT_DOUBLE_EQ(summary.faults[1].recovered, -1.0);

@@ -47,7 +47,7 @@ MissionSummary example() {
   s.errors = {"a \"quoted\" message"};
   s.faults = {{"bravo", "feedback timeout", 70.5, "probe", 72.0, 80.25},
               {"magnet_release", "attempt 1: failed", 81.0, "abort", -1.0, -1.0},
-              {"dvl", "no dvl message within its timeout", 44.5, "dock", -1.0, -1.0, false}};
+              {"dvl", "no dvl message within its timeout", 44.5, "dock", -1.0, -1.0, false, 44.0}};
   s.magnet_peak_moment = 5.125;
   s.log_path = "logs/uvms_mission_0001.lcmlog";
   s.log_errors = 3;
@@ -105,6 +105,8 @@ TEST(MissionSummaryTest, JsonCarriesTheDocumentedFields) {
   EXPECT_TRUE(json["faults"][0]["latched"].as<bool>());
   EXPECT_EQ(json["faults"][2]["device"].as<std::string>(), "dvl");
   EXPECT_FALSE(json["faults"][2]["latched"].as<bool>());
+  EXPECT_DOUBLE_EQ(json["faults"][2]["start"].as<double>(), 44.0);
+  EXPECT_DOUBLE_EQ(json["faults"][0]["start"].as<double>(), 70.5);  // unknown: its time
   EXPECT_EQ(json["faults"][0]["device"].as<std::string>(), "bravo");
   EXPECT_EQ(json["faults"][0]["reason"].as<std::string>(), "feedback timeout");
   EXPECT_DOUBLE_EQ(json["faults"][0]["time"].as<double>(), 70.5);

@@ -72,6 +72,7 @@ TEST_F(Health, AFaultIsNotClearedWhileTheDeviceStillReportsIt) {
 TEST_F(Health, AWatchedOnlyDeviceIsReportedButNeverLatches) {
   monitor.arm();
   vehicle.cp_meter.health_.state = DeviceState::kFault;
+  vehicle.cp_meter.health_.last_feedback = 0.7;
   monitor.update(1.0);
   const int meter = monitor.find("cp_meter");
   EXPECT_EQ(monitor.reported(meter), DeviceState::kFault);
@@ -84,6 +85,7 @@ TEST_F(Health, AWatchedOnlyDeviceIsReportedButNeverLatches) {
   EXPECT_EQ(reported->device, meter);
   EXPECT_EQ(reported->state, DeviceState::kFault);
   EXPECT_EQ(reported->change, HealthChange::kReported);
+  EXPECT_DOUBLE_EQ(reported->last_feedback, 0.7);  // when it went silent
 }
 
 TEST_F(Health, EveryTransitionIsANumberedEvent) {
