@@ -39,4 +39,10 @@ tag: {family: tag36h11, size: 0.15}
 # frame's delay, so what is left is half an exposure (4 ms for 8 ms), the
 # sensor readout (about 4 ms) and the fastest transfer of 480 kB on
 # gigabit Ethernet (3.8 ms): 12 ms.
-source: {type: aravis, camera_id: "", rate: 10.0, timestamps: camera, buffers: 4, latency: 0.012}
+# frame_timeout ESTIMATE: the camera is in fault, and a localization fails,
+# once no frame arrived for 1 s: ten frame periods, far above a frame's
+# processing on the vision worker (a detection and a fit, tens of ms) and
+# the Aravis driver's own two-period wait, short against the localization's
+# 3 s minimum collection (localization.yaml).
+source: {type: aravis, camera_id: "", rate: 10.0, timestamps: camera, buffers: 4, latency: 0.012,
+         frame_timeout: 1.0}

@@ -19,8 +19,12 @@
 # from the exposure to the frame's arrival, measured (docs/camera.md): the
 # render, 85 ms of CPU (bench_camera_stream), and the transport, 5 ms on
 # average (camera_streamer_test); on a loaded machine the render also waits
-# for a core, and the stamps come out late by that wait.
-camera: {type: rtp_raw, address: 127.0.0.1, port: 5600, rate: 10.0, latency: 0.09}
+# for a core, and the stamps come out late by that wait. frame_timeout:
+# ESTIMATE, twice the vehicle's 1 s (camera.yaml), for the same loaded
+# machine that widened the timeouts above: a render that waits for a core
+# must not fault the camera.
+camera: {type: rtp_raw, address: 127.0.0.1, port: 5600, rate: 10.0, latency: 0.09,
+         frame_timeout: 2.0}
 
 can_buses:
   vehicle: {type: slcan, device: /tmp/uvms_emulator/vehicle_can, baud: 115200, bitrate: 1000000}

@@ -83,7 +83,11 @@ HardwareWorld::HardwareWorld(const ConfigNode& hardware, const mission::RuntimeC
       camera_(drivers::openCamera(
           drivers::selectCameraSource(hardware, config.camera),
           cv::Size(localizer.camera.model.width, localizer.camera.model.height), clock)),
-      localizer_(std::make_unique<mission::ThreadedStructureLocalizer>(localizer, *camera_, clock)),
+      localizer_(std::make_unique<mission::ThreadedStructureLocalizer>(
+          localizer, *camera_,
+          drivers::loadCameraSourceConfig(drivers::selectCameraSource(hardware, config.camera))
+              .frame_timeout,
+          clock)),
       driver_(clock, timer, overruns),
       thruster_bus_(hardware["thrusters"]["bus"].as<std::string>()),
       arm_bus_(hardware["eca_arm"]["bus"].as<std::string>()),

@@ -20,8 +20,11 @@ SimWorld::SimWorld(const mission::RuntimeConfig& config, const mission::Localize
                    const drivers::sim::Scenario& scenario,
                    const std::optional<std::string>& record_nav_path, PeriodicTimer* timer)
     : sim_(plant_model, plant, scenario),
-      localizer_(localizer,
-                 [this](drivers::CameraFrame& frame) { return sim_.camera().tryGrab(frame); }),
+      // The camera's health reads the newest exposure: idle frames are not rendered.
+      localizer_(
+          localizer, [this](drivers::CameraFrame& frame) { return sim_.camera().tryGrab(frame); },
+          [this] { return sim_.camera().newestExposure(); }, plant.camera_frame_timeout,
+          sim_.clock()),
       driver_(sim_, timer) {
   devices_.joints = {&sim_.ecaArm(), &sim_.bravoArm(), &sim_.piston()};
   devices_.thrusters = &sim_.thrusters();

@@ -78,14 +78,14 @@ CameraSourceConfig loadCameraSourceConfig(const ConfigNode& node) {
   CameraSourceConfig config;
   const std::string type = node.get<std::string>("type");
   if (type == "opencv") {
-    node.expectOnly({"type", "api", "uri", "rate", "latency"});
+    node.expectOnly({"type", "api", "uri", "rate", "latency", "frame_timeout"});
     config.driver = loadOpenCv(node);
   } else if (type == "aravis") {
-    node.expectOnly(
-        {"type", "camera_id", "exposure", "gain", "buffers", "timestamps", "rate", "latency"});
+    node.expectOnly({"type", "camera_id", "exposure", "gain", "buffers", "timestamps", "rate",
+                     "latency", "frame_timeout"});
     config.driver = loadAravis(node);
   } else if (type == "rtp_raw") {
-    node.expectOnly({"type", "address", "port", "rate", "latency"});
+    node.expectOnly({"type", "address", "port", "rate", "latency", "frame_timeout"});
     config.driver = loadRtpRaw(node);
   } else {
     node["type"].fail("unknown camera source type '" + type +
@@ -94,6 +94,9 @@ CameraSourceConfig loadCameraSourceConfig(const ConfigNode& node) {
   config.rate = node.getInRange("rate", 0.1, 1000.0);
   // A second of delay is no longer a latency but a broken clock or pipeline.
   config.latency = node.getInRange("latency", 0.0, 1.0, 0.0);
+  const double period = 1.0 / config.rate;
+  config.frame_timeout =
+      node.getInRange("frame_timeout", 2.0 * period, 60.0, kDefaultFrameTimeoutPeriods * period);
   return config;
 }
 

@@ -7,7 +7,7 @@
 // The simulator ignores both. docs/camera.md has the format:
 //
 //   {type: aravis, camera_id: "", rate: 10, exposure: 0.008, gain: 0,
-//    buffers: 4, timestamps: camera, latency: 0}
+//    buffers: 4, timestamps: camera, latency: 0, frame_timeout: 1.0}
 //   {type: opencv, api: v4l2 | gstreamer | ffmpeg | images | any,
 //    uri: "/dev/video0", rate: 10, latency: 0.03}
 //   {type: rtp_raw, address: 127.0.0.1, port: 5600, rate: 10, latency: 0.005}
@@ -15,7 +15,9 @@
 // `rate` [Hz] is the camera's frame rate (the late-frame count's period and
 // the rate a GigE camera is set to); `latency` [s] is the delay between the
 // exposure and the moment the frame's time is taken (arrival, or the
-// camera's own time stamp), subtracted from it.
+// camera's own time stamp), subtracted from it; `frame_timeout` [s] is how
+// long the camera's watchdog (mission::CameraHealth) waits for a frame
+// before the camera is in fault and a localization fails.
 
 #include <optional>
 #include <string>
@@ -63,7 +65,15 @@ struct CameraSourceConfig {
   std::variant<OpenCvSource, AravisSource, RtpRawSource> driver;
   double rate = 10.0;    ///< [Hz] frames per second the camera delivers
   double latency = 0.0;  ///< [s] subtracted from the frame's arrival or camera time
+  /// [s] at least two frame periods (below, one late frame faults the
+  /// camera). Default ESTIMATE: ten frame periods, far above a frame's
+  /// processing on the vision worker and the stream's jitter, and short
+  /// against the localization's minimum collection (3 s): 1 s at 10 Hz.
+  double frame_timeout = 1.0;
 };
+
+/// Frame periods in frame_timeout when the section does not set it.
+constexpr double kDefaultFrameTimeoutPeriods = 10.0;
 
 /// Reads a source section; an unknown key or type, a missing key, a
 /// malformed number or one out of range is a ConfigError (file:line:col).

@@ -203,10 +203,12 @@ PlantParameters loadPlantParameters(const ConfigNode& root, const Model& model) 
   plant.navigation_sensors = readNavigationSensors(root["navigation_sensors"]);
 
   const ConfigNode camera = root["camera"];
-  camera.expectOnly({"config", "rate", "error"});
+  camera.expectOnly({"config", "rate", "frame_timeout", "error"});
   plant.camera = trueCamera(loadCameraConfig(referencedFile(camera["config"])).model,
                             readCameraError(camera["error"]));
   plant.camera_rate = camera.getInRange("rate", 0.1, 1000.0);
+  // Below two frame periods, one late frame would fault the camera.
+  plant.camera_frame_timeout = camera.getInRange("frame_timeout", 2.0 / plant.camera_rate, 60.0);
 
   // The dynamics must be well posed with these numbers: report it where
   // the offending figures are written.

@@ -72,6 +72,9 @@ struct PlantParameters {
 
   CameraModel camera;  ///< the true camera: the calibration file with its CameraError applied
   double camera_rate = 10.0;  ///< [Hz]
+  /// [s] how long the robot's camera watchdog (mission::CameraHealth) waits
+  /// for a frame before the camera is in fault; at least two frame periods.
+  double camera_frame_timeout = 1.0;
 };
 
 /// Reads the plant YAML; paths inside it are relative to the file. Throws

@@ -41,6 +41,7 @@ void SimCamera::expose(double stamp, const Eigen::Isometry3d& world_T_camera) no
     world_T_camera_ = world_T_camera;
     ++exposure_count_;
   }
+  newest_stamp_.store(stamp, std::memory_order_release);
   exposed_.notify_all();
 }
 

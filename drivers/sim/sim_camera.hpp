@@ -6,7 +6,11 @@
 // grabs it, normally the vision worker thread, so rendering never runs in
 // the control tick. A grab returns the newest exposure not yet delivered;
 // frames the consumer is too slow for are skipped, as with a real camera.
+// The newest exposure's time is readable without rendering or locking, for
+// a lock-step localizer that watches the camera's frame arrival in every
+// phase but renders only the frames it localizes on.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
@@ -42,6 +46,8 @@ class SimCamera final : public CameraDevice {
 
   /// Number of exposures so far.
   std::uint64_t exposures() const noexcept;
+  /// Time [s] of the newest exposure, negative before the first; lock-free.
+  double newestExposure() const noexcept { return newest_stamp_.load(std::memory_order_acquire); }
 
   const MarkerRenderer& renderer() const noexcept { return renderer_; }
 
@@ -55,6 +61,7 @@ class SimCamera final : public CameraDevice {
   double stamp_ = -1.0;
   Eigen::Isometry3d world_T_camera_ = Eigen::Isometry3d::Identity();
   bool closed_ = false;
+  std::atomic<double> newest_stamp_{-1.0};
 
   std::mutex render_mutex_;  // the renderer is not thread-safe
   MarkerRenderer renderer_;

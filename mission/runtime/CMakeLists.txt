@@ -1,4 +1,5 @@
 target_sources(uvms_mission PRIVATE
+  camera_health.cpp
   camera_structure_localizer.cpp
   threaded_structure_localizer.cpp
   contact_stage.cpp

@@ -15,9 +15,12 @@ constexpr double kPoseHistoryMaxGap = 0.5;
 }  // namespace
 
 CameraStructureLocalizer::CameraStructureLocalizer(const LocalizerConfig& config,
-                                                   FrameSource frames)
+                                                   FrameSource frames,
+                                                   CameraHealth::NewestFrame newest_frame,
+                                                   double frame_timeout, const Clock& clock)
     : config_(config),
       frames_(std::move(frames)),
+      camera_(frame_timeout, clock, std::move(newest_frame)),
       collector_(config),
       history_(kPoseHistoryCapacity, kPoseHistoryMaxGap) {}
 
@@ -65,6 +68,9 @@ Progress CameraStructureLocalizer::poll(double now, StructureFix& fix) {
   }
   if (frames_(frame_) && frame_.stamp >= start_time_) {
     processFrame(frame_);
+  }
+  if (camera_.silent(start_time_, now)) {
+    return fail(fix, camera_.silenceReason(start_time_, now));
   }
   const double elapsed = now - start_time_;
   const CollectionConfig& collection = config_.collection;

@@ -7,7 +7,9 @@
 // probe setpoints generated. Everything runs in poll(), on the caller's
 // thread, one frame per call: the simulator's lock-step keeps runs
 // reproducible that way. On the vehicle, ThreadedStructureLocalizer runs it
-// on the vision worker thread.
+// on the vision worker thread. A camera silent for longer than its frame
+// timeout (CameraHealth) fails the localization at once: a fit on the
+// frames from before the loss would be a fit on too little, unnoticed.
 
 #include <cstdint>
 #include <functional>
@@ -16,6 +18,7 @@
 #include "drivers/interfaces/camera_device.hpp"
 #include "libuvms/localization/cylinder_fit.hpp"
 #include "libuvms/localization/pose_history.hpp"
+#include "mission/runtime/camera_health.hpp"
 #include "mission/runtime/localizer_config.hpp"
 #include "mission/runtime/localizer_observations.hpp"
 #include "mission/runtime/marker_collector.hpp"
@@ -31,13 +34,21 @@ class CameraStructureLocalizer final : public StructureLocalizer, public Localiz
   /// (ThreadedStructureLocalizer) it may wait up to a frame period.
   using FrameSource = std::function<bool(drivers::CameraFrame&)>;
 
-  /// Throws std::invalid_argument on a bad camera or detector configuration.
-  CameraStructureLocalizer(const LocalizerConfig& config, FrameSource frames);
+  /// `frames` delivers the images; `newest_frame`, `frame_timeout` [s] and
+  /// `clock` (outliving the localizer) make the camera's health
+  /// (CameraHealth), which may be read on any thread. Throws
+  /// std::invalid_argument on a bad camera, detector or timeout.
+  CameraStructureLocalizer(const LocalizerConfig& config, FrameSource frames,
+                           CameraHealth::NewestFrame newest_frame, double frame_timeout,
+                           const Clock& clock);
 
   bool recordPose(double stamp, const Eigen::Isometry3d& world_T_body) noexcept override;
 
   void start(double now) override;
+  /// Processes the newest frame; kFailed at once when the camera has been
+  /// silent for longer than its timeout (CameraHealth::silent).
   Progress poll(double now, StructureFix& fix) override;
+  const CameraHealth& camera() const noexcept override { return camera_; }
 
   // LocalizerObservations
   std::uint64_t framesProcessed() const noexcept override {
@@ -55,6 +66,7 @@ class CameraStructureLocalizer final : public StructureLocalizer, public Localiz
 
   LocalizerConfig config_;
   FrameSource frames_;
+  CameraHealth camera_;
   MarkerCollector collector_;
   PoseHistory history_;
 

@@ -5,6 +5,7 @@
 // that the vehicle (worker thread) and the simulator (lock-step, for
 // reproducible runs) can schedule the image work differently.
 
+#include "drivers/interfaces/device.hpp"
 #include "mission/nodes/robot.hpp"
 
 namespace uvms::mission {
@@ -24,6 +25,11 @@ class StructureLocalizer {
   /// Advances the localization at mission time `now`; when it returns
   /// kSucceeded or kFailed, `fix` holds the result (or the failure reason).
   virtual Progress poll(double now, StructureFix& fix) = 0;
+  /// The camera's health as a Device named "camera": its frame arrival
+  /// (CameraHealth), watched in every phase, not only while localizing.
+  /// Read by the control thread every tick: noexcept, allocation-free,
+  /// never blocks.
+  [[nodiscard]] virtual const drivers::Device& camera() const noexcept = 0;
 };
 
 }  // namespace uvms::mission

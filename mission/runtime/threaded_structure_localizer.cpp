@@ -19,14 +19,16 @@ std::chrono::duration<double> seconds(double s) {
 
 ThreadedStructureLocalizer::ThreadedStructureLocalizer(const LocalizerConfig& config,
                                                        drivers::CameraDevice& camera,
-                                                       const Clock& clock,
+                                                       double frame_timeout, const Clock& clock,
                                                        const VisionWorkerLimits& limits)
     : camera_(camera),
       clock_(clock),
       limits_(limits),
       deadline_(config.collection.max_duration + limits.answer_grace),
       poses_(limits.pose_queue),
-      localizer_(config, [this](drivers::CameraFrame& frame) { return handOver(frame); }) {
+      localizer_(
+          config, [this](drivers::CameraFrame& frame) { return handOver(frame); },
+          [this] { return newest_frame_.load(std::memory_order_acquire); }, frame_timeout, clock) {
   if (!(limits.pose_wait >= 0.0) || !(limits.idle_period > 0.0) || !(limits.answer_grace > 0.0)) {
     throw std::invalid_argument(
         "ThreadedStructureLocalizer: pose_wait must be >= 0, idle_period and answer_grace > 0");
@@ -39,7 +41,6 @@ ThreadedStructureLocalizer::~ThreadedStructureLocalizer() {
     const std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
   }
-  wake_.notify_all();
   worker_.join();
 }
 
@@ -63,7 +64,6 @@ void ThreadedStructureLocalizer::start(double now) {
     requested_ = ++started_;
     mailbox_.reset();
   }
-  wake_.notify_all();
   start_time_ = now;
   // In place: CpProbe holds a reference to the fit.
   latest_ = Result{};
@@ -90,7 +90,16 @@ Progress ThreadedStructureLocalizer::poll(double now, StructureFix& fix) {
   }
   // The worker decides at its frames; with no frame (a camera that went
   // silent blocks the worker in its grab) it cannot, and the tree must not
-  // wait forever: past the collection's limit and the grace, it fails here.
+  // wait for it: a camera silent beyond its timeout fails the localization
+  // here, and so does a worker without an answer past the collection's
+  // limit and the grace.
+  if (latest_.progress == Progress::kRunning && camera().silent(start_time_, now)) {
+    latest_.progress = Progress::kFailed;
+    latest_.fix = StructureFix{};
+    latest_.fix.failure = camera().silenceReason(start_time_, now) + " (" +
+                          std::to_string(latest_.frames_processed) + " frames processed, " +
+                          std::to_string(failed_grabs_.load()) + " failed grabs)";
+  }
   if (latest_.progress == Progress::kRunning && now - start_time_ > deadline_) {
     latest_.progress = Progress::kFailed;
     latest_.fix = StructureFix{};
@@ -119,13 +128,14 @@ void ThreadedStructureLocalizer::work() {
   std::uint64_t generation = 0;
   bool running = false;
   for (;;) {
+    // Every frame is grabbed, idle or not (its arrival is the camera's
+    // health), and first, so that the localizer's time (its collection
+    // windows) is the time the frame was ready, and a frame that arrives
+    // with a start request belongs to that localization.
+    has_frame_ = grabFrame(frame_);
     std::optional<double> start_at;
     {
-      std::unique_lock<std::mutex> lock(mutex_);
-      if (!running) {
-        wake_.wait_for(lock, seconds(limits_.idle_period),
-                       [this] { return stop_ || start_at_.has_value(); });
-      }
+      const std::lock_guard<std::mutex> lock(mutex_);
       if (stop_) {
         return;
       }
@@ -141,12 +151,11 @@ void ThreadedStructureLocalizer::work() {
       running = true;
     }
     if (!running) {
-      continue;
+      continue;  // idle: the frame is dropped undetected
     }
-    // The frame is grabbed first, so that the localizer's time (its
-    // collection windows) is the time the frame was ready, not the time
-    // the worker began to wait for it.
-    has_frame_ = grabFrame(frame_);
+    if (has_frame_) {
+      awaitPose(frame_.stamp);
+    }
     StructureFix fix;
     const Progress progress = localizer_.poll(clock_.now(), fix);
     publish(generation, progress, fix);
@@ -170,16 +179,20 @@ bool ThreadedStructureLocalizer::grabFrame(drivers::CameraFrame& frame) {
     std::this_thread::sleep_for(seconds(limits_.idle_period));
     return false;
   }
+  newest_frame_.store(clock_.now(), std::memory_order_release);
+  return true;
+}
+
+void ThreadedStructureLocalizer::awaitPose(double stamp) {
   const double give_up = clock_.now() + limits_.pose_wait;
   drainPoses();
-  while (newest_pose_ < frame.stamp && clock_.now() < give_up) {
+  while (newest_pose_ < stamp && clock_.now() < give_up) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
     drainPoses();
   }
-  if (newest_pose_ < frame.stamp) {
+  if (newest_pose_ < stamp) {
     frames_without_pose_.fetch_add(1, std::memory_order_relaxed);
   }
-  return true;
 }
 
 void ThreadedStructureLocalizer::drainPoses() noexcept {

@@ -10,7 +10,12 @@
 //  * start requests and results, tree tick <-> worker: a one-slot mailbox
 //    under a mutex that the worker holds only to copy, and that poll() only
 //    try-locks (a busy mailbox is read at the next tree tick).
-// After each frame the worker grabs, it drains the poses up to the frame's
+// The worker grabs every frame the camera delivers, localizing or not: the
+// arrival of each is the camera's health (CameraHealth, camera()), so a lost
+// camera is seen in every phase. An idle worker drops its frames at once
+// (no tag detection) and drains the poses after each grab, so the pose
+// history holds the recent past when a localization starts. While a
+// localization runs, the worker drains the poses up to each frame's
 // exposure time (waiting up to `pose_wait` for the control tick to deliver
 // them), so that the frame is placed with the pose of its exposure. The
 // observations (frames, markers, fits) are the control thread's copies,
@@ -18,7 +23,6 @@
 
 #include <array>
 #include <atomic>
-#include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <optional>
@@ -44,8 +48,8 @@ struct VisionWorkerLimits {
   std::size_t pose_queue = 512;
   /// [s] How long a grabbed frame waits for the pose of its exposure time.
   double pose_wait = 0.05;
-  /// [s] How often an idle worker drains the poses (the pose history must
-  /// hold the recent past when a localization starts).
+  /// [s] How long the worker waits after a grab that returned no frame (a
+  /// camera that has ended answers at once: the worker must not spin on it).
   double idle_period = 0.02;
   /// [s] How long past the collection's max_duration poll() waits for the
   /// worker's verdict before failing the localization itself (a silent
@@ -58,11 +62,13 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
  public:
   /// Starts the worker. `camera` is grabbed on the worker only and its
   /// grab() must return within a bounded time (a frame period or its
-  /// timeout); `clock` is the mission's clock (read on both threads).
-  /// Both must outlive the localizer. Throws std::invalid_argument on a bad
+  /// timeout); `frame_timeout` [s] is the camera's (CameraSourceConfig);
+  /// `clock` is the mission's clock (read on both threads). Both must
+  /// outlive the localizer. Throws std::invalid_argument on a bad
   /// configuration.
   ThreadedStructureLocalizer(const LocalizerConfig& config, drivers::CameraDevice& camera,
-                             const Clock& clock, const VisionWorkerLimits& limits = {});
+                             double frame_timeout, const Clock& clock,
+                             const VisionWorkerLimits& limits = {});
   /// Stops the worker and waits for it: for at most one grab, so for ever
   /// if the camera's grab never returns (docs/camera.md: OpenCV's
   /// GStreamer capture has no timeout).
@@ -76,9 +82,13 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
                                 const Eigen::Isometry3d& world_T_body) noexcept override;
   void start(double now) override;
   /// The worker's latest progress for the latest start(): kRunning until
-  /// the worker has answered, kFailed when it has not within the
-  /// collection's max_duration plus answer_grace. Never waits for the worker.
+  /// the worker has answered; kFailed at once when the camera has been
+  /// silent for longer than its timeout (the worker may be blocked in its
+  /// grab), and when the worker has not answered within the collection's
+  /// max_duration plus answer_grace. Never waits for the worker.
   Progress poll(double now, StructureFix& fix) override;
+  /// The frames' arrival at the worker's grabs; lock-free, any thread.
+  const CameraHealth& camera() const noexcept override { return localizer_.camera(); }
 
   // LocalizerObservations (the copies taken by poll())
   std::uint64_t framesProcessed() const noexcept override { return latest_.frames_processed; }
@@ -118,6 +128,7 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
   void run() noexcept;
   void work();
   bool grabFrame(drivers::CameraFrame& frame);
+  void awaitPose(double stamp);
   bool handOver(drivers::CameraFrame& frame);
   void drainPoses() noexcept;
   void publish(std::uint64_t generation, Progress progress, StructureFix& fix);
@@ -127,14 +138,16 @@ class ThreadedStructureLocalizer final : public StructureLocalizer, public Local
   VisionWorkerLimits limits_;
   double deadline_;  // [s] after start(): max_duration + answer_grace
   BoundedQueue<StampedPose> poses_;
-  // Worker-only state.
+  // [s] clock time of the newest frame's arrival (negative: none yet),
+  // written by the worker, read by camera() on any thread.
+  std::atomic<double> newest_frame_{-1.0};
+  // Worker-only state, but for the localizer's camera().
   CameraStructureLocalizer localizer_;
   double newest_pose_ = -1.0;
   drivers::CameraFrame frame_;
   bool has_frame_ = false;
 
   std::mutex mutex_;
-  std::condition_variable wake_;
   bool stop_ = false;               // guarded by mutex_
   std::optional<double> start_at_;  // guarded by mutex_
   std::uint64_t started_ = 0;       // start() calls, guarded by mutex_

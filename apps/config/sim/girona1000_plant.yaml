@@ -264,6 +264,12 @@ camera:
   # error below turns into the true camera (drivers/sim/camera_error.hpp).
   config: girona1000_camera.yaml
   rate: 10.0  # [Hz] [SCN] prosilica rate
+  # [s] The robot's watchdog on this camera (mission/runtime/camera_health.hpp):
+  # the camera is in fault, and a localization fails, once no frame arrived
+  # for this long. ESTIMATE, the vehicle's figure (../camera.yaml's source):
+  # ten frame periods, far above the frames' jitter, short against the
+  # localization's 3 s minimum collection. At least two frame periods.
+  frame_timeout: 1.0
   # How the true camera differs from its calibration. ESTIMATES:
   # * focal_scale: a calibration in a fresh-water tank behind a flat port
   #   scales the focal length by the water's refractive index; seawater's

@@ -27,6 +27,7 @@
 #include "libuvms/config/config_node.hpp"
 #include "mission/bt/tree.hpp"
 #include "mission/nodes/mission_nodes.hpp"
+#include "mission/runtime/camera_health.hpp"
 #include "mission/runtime/camera_structure_localizer.hpp"
 #include "mission/runtime/cp_probe.hpp"
 #include "mission/runtime/localizer_config.hpp"
@@ -146,7 +147,9 @@ Recording recordDefaultMission() {
       uvms::mission::loadLocalizerConfig(world.config.localization, world.config.camera);
   uvms::mission::CameraStructureLocalizer localizer(
       localizer_config,
-      [&world](uvms::drivers::CameraFrame& frame) { return world.sim.camera().tryGrab(frame); });
+      [&world](uvms::drivers::CameraFrame& frame) { return world.sim.camera().tryGrab(frame); },
+      [&world] { return world.sim.camera().newestExposure(); }, world.plant.camera_frame_timeout,
+      world.sim.clock());
   VehicleRuntime runtime(world.config, world.devices(), localizer);
   uvms::mission::MissionProgress progress;
   uvms::mission::CpProbe cp_probe(world.sim.cpMeter(), runtime.pipeline().model(),
@@ -290,9 +293,12 @@ class ReplayedLocalizer final : public uvms::mission::StructureLocalizer {
     fix = cursor_.recording->fix;
     return uvms::mission::Progress::kSucceeded;
   }
+  const uvms::drivers::Device& camera() const noexcept override { return camera_; }
 
  private:
   const Cursor& cursor_;
+  uvms::ManualClock clock_;
+  uvms::mission::CameraHealth camera_{1.0, clock_, [] { return -1.0; }};
 };
 
 /// Time and inputs advance through the recording.
@@ -381,6 +387,11 @@ class NoLocalizer final : public uvms::mission::StructureLocalizer {
   uvms::mission::Progress poll(double, uvms::mission::StructureFix&) override {
     return uvms::mission::Progress::kRunning;
   }
+  const uvms::drivers::Device& camera() const noexcept override { return camera_; }
+
+ private:
+  uvms::ManualClock clock_;
+  uvms::mission::CameraHealth camera_{1.0, clock_, [] { return -1.0; }};
 };
 
 /// The heaviest steady tick of the mission: station keeping plus both arm

@@ -23,6 +23,7 @@ TEST(CameraSourceConfig, ReadsAnOpenCvSource) {
   EXPECT_EQ(source.uri, "/dev/video2");
   EXPECT_DOUBLE_EQ(c.rate, 15.0);
   EXPECT_DOUBLE_EQ(c.latency, 0.03);
+  EXPECT_DOUBLE_EQ(c.frame_timeout, 10.0 / 15.0) << "ten frame periods unless set";
   EXPECT_EQ(std::get<OpenCvSource>(
                 parse("{type: opencv, api: gstreamer, uri: 'x ! appsink', rate: 5}").driver)
                 .api,
@@ -56,6 +57,11 @@ TEST(CameraSourceConfig, ReadsAnRtpRawSource) {
       parse("{type: rtp_raw, address: 127.0.0.1, port: 5600, rate: 10}").driver);
   EXPECT_EQ(source.address, "127.0.0.1");
   EXPECT_EQ(source.port, 5600);
+}
+
+TEST(CameraSourceConfig, ReadsTheFrameTimeout) {
+  EXPECT_DOUBLE_EQ(parse("{type: aravis, rate: 10, frame_timeout: 0.5}").frame_timeout, 0.5);
+  EXPECT_DOUBLE_EQ(parse("{type: aravis, rate: 10}").frame_timeout, 1.0);
 }
 
 // The vehicle's camera is a GigE camera through Aravis; the emulated set-up
@@ -109,6 +115,8 @@ TEST(CameraSourceConfig, BadSectionsNameTheLineColumnAndKey) {
               "CAMERA.yaml:1:", "expected 'camera' or 'arrival'");
   expectError("{type: aravis, rate: 0}", "CAMERA.yaml:1:", "rate");
   expectError("{type: aravis}", "CAMERA.yaml:1:", "rate");
+  expectError("{type: aravis, rate: 10, frame_timeout: 0.15}", "CAMERA.yaml:1:", "frame_timeout");
+  expectError("{type: aravis, rate: 10, frame_timeout: 120}", "CAMERA.yaml:1:", "frame_timeout");
   expectError("{type: aravis, rate: 10, latency: -0.01}", "CAMERA.yaml:1:", "latency");
   expectError("{type: rtp_raw, address: localhost, port: 5600, rate: 10}",
               "CAMERA.yaml:1:", "not an IPv4 address");

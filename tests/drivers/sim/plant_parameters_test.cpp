@@ -70,6 +70,7 @@ TEST(PlantParameters, DefaultFileLoads) {
   EXPECT_GT(p.eca.time_constant, p.bravo.time_constant);
   EXPECT_EQ(p.camera.width, 800);
   EXPECT_DOUBLE_EQ(p.camera_rate, 10.0);
+  EXPECT_DOUBLE_EQ(p.camera_frame_timeout, 1.0);
 }
 
 // The true camera sits near the URDF's camera frame (a chain of fixed joints
@@ -116,6 +117,8 @@ TEST(PlantParameters, BadFilesNameFileLineAndKey) {
   expectError("  scale: 1.02", "  scale: -1.0", "ft_sensor.scale", "range");
   expectError("    position: [0.004, -0.003, 0.005]", "    position: [0.4, -0.003, 0.005]",
               "camera.error.position", "0.1 m");
+  // Below two frame periods (0.2 s at 10 Hz).
+  expectError("  frame_timeout: 1.0", "  frame_timeout: 0.15", "camera.frame_timeout", "range");
   expectError("    focal_scale: 1.0045", "    focal_scale: .nan", "camera.error.focal_scale",
               "finite");
   expectError("  bravo: {time_constant: 0.05, feedback_rate: 50.0, timeout: 0.1}",

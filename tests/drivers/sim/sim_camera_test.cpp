@@ -138,6 +138,26 @@ TEST(SimCamera, DeliversEachExposureOnceAtTheCameraRate) {
   EXPECT_EQ(sim.camera().exposures(), 5u);
 }
 
+// The newest exposure's time is known without grabbing (nothing rendered),
+// and stays where it was once the camera's link is lost.
+TEST(SimCamera, NewestExposureIsKnownWithoutGrabbingAndStopsWithADropout) {
+  Scenario scenario = testing::quietScenario();
+  Fault dropout;
+  dropout.type = FaultType::kDropout;
+  dropout.device = SimDevice::kCamera;
+  dropout.start = 0.25;
+  scenario.faults.push_back(dropout);
+  Simulator sim(model(), defaultPlant(), scenario);
+  EXPECT_DOUBLE_EQ(sim.camera().newestExposure(), 0.0);
+  sim.step(0.25);
+  EXPECT_NEAR(sim.camera().newestExposure(), 0.2, 1e-9);
+  sim.step(0.3);
+  EXPECT_NEAR(sim.camera().newestExposure(), 0.2, 1e-9) << "no exposure after the dropout";
+  CameraFrame frame;
+  ASSERT_TRUE(sim.camera().tryGrab(frame));
+  EXPECT_NEAR(frame.stamp, 0.2, 1e-9);
+}
+
 // A worker thread blocked in grab() wakes on the next exposure, and
 // close() ends the stream.
 TEST(SimCamera, GrabWaitsForTheNextExposureAndEndsOnClose) {

@@ -10,6 +10,7 @@
 
 #include "mission/bt/document.hpp"
 #include "mission/bt/factory.hpp"
+#include "mission/runtime/camera_health.hpp"
 #include "tests/mission/runtime/scripted_devices.hpp"
 
 namespace uvms::mission {
@@ -50,6 +51,11 @@ class NoLocalizer final : public StructureLocalizer {
   bool recordPose(double, const Eigen::Isometry3d&) noexcept override { return true; }
   void start(double) override {}
   Progress poll(double, StructureFix&) override { return Progress::kRunning; }
+  const drivers::Device& camera() const noexcept override { return camera_; }
+
+ private:
+  ManualClock clock_;
+  CameraHealth camera_{1.0, clock_, [] { return -1.0; }};
 };
 
 struct Loop : ::testing::Test {

@@ -1,7 +1,10 @@
 // ThreadedStructureLocalizer: the camera localizer on the vision worker.
 // What matters is that it gives the lock-step localizer's answer on the
-// same frames and poses (frame for frame, fit for fit), and that the control thread's calls never
-// wait for the worker, however long a grab takes.
+// same frames and poses (frame for frame, fit for fit), that the control
+// thread's calls never wait for the worker, however long a grab takes, and
+// that the camera's health follows the frames in every phase, failing a
+// localization whose camera goes silent. Time is the test's (SharedClock);
+// the test waits for the worker only with real-time deadlines.
 
 #include "mission/runtime/threaded_structure_localizer.hpp"
 
@@ -13,12 +16,8 @@
 
 #include <gtest/gtest.h>
 
-#include "drivers/sim/plant_parameters.hpp"
-#include "drivers/sim/scenario.hpp"
-#include "drivers/sim/simulator.hpp"
-#include "libuvms/config/config_node.hpp"
-#include "libuvms/model/model.hpp"
-#include "mission/runtime/runtime_config.hpp"
+#include "drivers/sim/sim_camera.hpp"
+#include "tests/mission/runtime/localizer_world.hpp"
 
 namespace uvms::mission {
 namespace {
@@ -35,44 +34,10 @@ class SharedClock final : public uvms::Clock {
   std::atomic<double> now_{0.0};
 };
 
-/// The default configuration and scenario's world and localizer settings.
-struct World {
-  World()
-      : config(loadRuntimeConfig(
-            ConfigNode::loadFile(UVMS_SOURCE_DIR "/apps/config/girona1000.yaml"))),
-        model(buildModel(config.urdf, config.model)),
-        plant(drivers::sim::loadPlantParameters(
-            ConfigNode::loadFile(UVMS_SOURCE_DIR "/apps/config/sim/girona1000_plant.yaml"), model)),
-        scenario(drivers::sim::loadScenario(
-            ConfigNode::loadFile(UVMS_SOURCE_DIR "/apps/config/sim/default_scenario.yaml"), model,
-            plant)),
-        localizer(loadLocalizerConfig(config.localization, config.camera)) {}
-  RuntimeConfig config;
-  Model model;
-  drivers::sim::PlantParameters plant;
-  drivers::sim::Scenario scenario;
-  LocalizerConfig localizer;
-};
-
-World& world() {
-  static World w;
-  return w;
-}
-
-/// The plant's true body pose (the localizer's input in this test).
-Eigen::Isometry3d bodyPose(const drivers::sim::Simulator& sim) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = sim.plant().state().orientation.toRotationMatrix();
-  pose.translation() = sim.plant().state().position;
-  return pose;
-}
-
-/// Steps a simulator by one control period; true when the camera exposed.
-bool stepAndExpose(drivers::sim::Simulator& sim, double dt) {
-  const std::uint64_t before = sim.camera().exposures();
-  sim.step(dt);
-  return sim.camera().exposures() != before;
-}
+using testing::bodyPose;
+using testing::stepAndExpose;
+using testing::world;
+using World = testing::LocalizerWorld;
 
 TEST(ThreadedStructureLocalizer, GivesTheLockStepLocalizersFixOnTheSameFrames) {
   World& w = world();
@@ -81,9 +46,11 @@ TEST(ThreadedStructureLocalizer, GivesTheLockStepLocalizersFixOnTheSameFrames) {
   // The reference: the lock-step localizer on its own, identical world,
   // polled as the worker polls it: once per frame, right after it.
   drivers::sim::Simulator reference_sim(w.model, w.plant, w.scenario);
-  CameraStructureLocalizer reference(w.localizer, [&](drivers::CameraFrame& frame) {
-    return reference_sim.camera().tryGrab(frame);
-  });
+  CameraStructureLocalizer reference(
+      w.localizer,
+      [&](drivers::CameraFrame& frame) { return reference_sim.camera().tryGrab(frame); },
+      [&] { return reference_sim.camera().newestExposure(); }, w.plant.camera_frame_timeout,
+      reference_sim.clock());
   reference.start(reference_sim.clock().now());
   StructureFix reference_fix;
   Progress reference_progress = Progress::kRunning;
@@ -107,7 +74,8 @@ TEST(ThreadedStructureLocalizer, GivesTheLockStepLocalizersFixOnTheSameFrames) {
   StructureFix fix;
   Progress progress = Progress::kRunning;
   {
-    ThreadedStructureLocalizer localizer(w.localizer, sim.camera(), clock);
+    ThreadedStructureLocalizer localizer(w.localizer, sim.camera(), w.plant.camera_frame_timeout,
+                                         clock);
     localizer.start(clock.now());
     for (long tick = 0; progress == Progress::kRunning && tick < reference_ticks + 10; ++tick) {
       // The worker reads the clock when it polls, after the grab: it reads
@@ -183,7 +151,8 @@ TEST(ThreadedStructureLocalizer, ControlThreadCallsNeverWaitForABlockedGrab) {
   HeldCamera camera;
   SharedClock clock;
   clock.set(1.0);
-  ThreadedStructureLocalizer localizer(w.localizer, camera, clock, {8, 0.05, 0.02});
+  // A camera timeout beyond the test: only the worker's silence is seen.
+  ThreadedStructureLocalizer localizer(w.localizer, camera, 1e3, clock, {8, 0.05, 0.02});
   StructureFix fix;
   EXPECT_EQ(localizer.poll(1.0, fix), Progress::kFailed) << "poll before start";
   localizer.start(1.0);
@@ -207,14 +176,116 @@ TEST(ThreadedStructureLocalizer, ControlThreadCallsNeverWaitForABlockedGrab) {
   camera.release();
 }
 
+TEST(ThreadedStructureLocalizer, ABlockedGrabOnASilentCameraFailsTheLocalizationNamingTheCamera) {
+  World& w = world();
+  HeldCamera camera;
+  SharedClock clock;
+  clock.set(1.0);
+  ThreadedStructureLocalizer localizer(w.localizer, camera, 0.5, clock, {8, 0.05, 0.02});
+  localizer.start(1.0);
+  camera.awaitGrab();
+  StructureFix fix;
+  EXPECT_EQ(localizer.poll(1.5, fix), Progress::kRunning);
+  // The worker is still inside grab(): the control thread decides.
+  EXPECT_EQ(localizer.poll(1.51, fix), Progress::kFailed);
+  EXPECT_EQ(fix.failure.rfind("camera: no frame within its timeout", 0), 0u) << fix.failure;
+  EXPECT_EQ(localizer.camera().health().state, drivers::DeviceState::kStarting)
+      << "never a frame: starting, though the localization gave up on it";
+  camera.release();
+}
+
+/// Waits (real time, bounded) until the worker has taken the frame that
+/// arrived at `time` on the test's clock.
+void awaitArrival(const ThreadedStructureLocalizer& localizer, double time) {
+  const auto deadline = Clock::now() + std::chrono::seconds(20);
+  while (localizer.camera().health().last_feedback < time && Clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_EQ(localizer.camera().health().last_feedback, time)
+      << "the worker did not take the frame within 20 s";
+}
+
+TEST(ThreadedStructureLocalizer, IdleWorkerKeepsTheCameraOkWhileFramesArriveAndFaultsAfter) {
+  World& w = world();
+  drivers::sim::SimCamera camera(w.plant.camera, w.scenario.structure, w.scenario.camera);
+  SharedClock clock;
+  clock.set(1.0);
+  ThreadedStructureLocalizer localizer(w.localizer, camera, 0.5, clock, {8, 0.05, 0.02});
+  EXPECT_STREQ(localizer.camera().name(), "camera");
+  EXPECT_EQ(localizer.camera().health().state, drivers::DeviceState::kStarting);
+  for (int i = 1; i <= 10; ++i) {
+    const double t = 1.0 + 0.1 * i;
+    // Four poses a frame into a queue of eight: it never fills only if the
+    // idle worker drains it after every grab.
+    for (int k = 3; k >= 0; --k) {
+      ASSERT_TRUE(localizer.recordPose(t - 0.01 * k, Eigen::Isometry3d::Identity()));
+    }
+    clock.set(t);
+    camera.expose(t, Eigen::Isometry3d::Identity());
+    awaitArrival(localizer, t);
+    EXPECT_EQ(localizer.camera().health().state, drivers::DeviceState::kOk);
+  }
+  EXPECT_EQ(localizer.droppedPoses(), 0u);
+  EXPECT_EQ(localizer.refusedPoses(), 0u);
+  clock.set(2.5);
+  EXPECT_EQ(localizer.camera().health().state, drivers::DeviceState::kOk);
+  clock.set(2.51);
+  const drivers::DeviceHealth health = localizer.camera().health();
+  EXPECT_EQ(health.state, drivers::DeviceState::kFault);
+  EXPECT_STREQ(health.reason, "no camera frame within its timeout");
+  camera.close();
+}
+
+TEST(ThreadedStructureLocalizer, ALocalizationWhoseCameraGoesSilentFailsNamingTheCamera) {
+  World& w = world();
+  const double dt = 1.0 / w.config.control_rate;
+  drivers::sim::Scenario scenario = w.scenario;
+  drivers::sim::Fault dropout;
+  dropout.device = drivers::sim::SimDevice::kCamera;
+  dropout.start = 0.95;  // the last frame is the one at 0.9 s
+  scenario.faults.push_back(dropout);
+  drivers::sim::Simulator sim(w.model, w.plant, scenario);
+  SharedClock clock;
+  clock.set(sim.clock().now());
+  StructureFix fix;
+  Progress progress = Progress::kRunning;
+  {
+    ThreadedStructureLocalizer localizer(w.localizer, sim.camera(), w.plant.camera_frame_timeout,
+                                         clock);
+    localizer.start(clock.now());
+    while (progress == Progress::kRunning && sim.clock().now() < 10.0) {
+      clock.set(sim.clock().now() + dt);
+      const bool exposed = stepAndExpose(sim, dt);
+      ASSERT_TRUE(localizer.recordPose(sim.clock().now(), bodyPose(sim)));
+      if (exposed) {
+        awaitArrival(localizer, clock.now());
+      }
+      progress = localizer.poll(clock.now(), fix);
+    }
+    EXPECT_EQ(localizer.camera().health().state, drivers::DeviceState::kFault);
+    sim.camera().close();
+  }
+  ASSERT_EQ(progress, Progress::kFailed);
+  EXPECT_NE(fix.failure.find("camera: no frame within its timeout"), std::string::npos)
+      << fix.failure;
+  // At the first poll a timeout after the last frame: long before the
+  // collection's minimum, so no fit on the frames from before the loss.
+  EXPECT_GE(clock.now(), 0.9 + w.plant.camera_frame_timeout - 1e-6);
+  EXPECT_LT(clock.now(), 0.9 + w.plant.camera_frame_timeout + 2.0 * dt);
+  EXPECT_LT(clock.now(), w.localizer.collection.min_duration);
+}
+
 TEST(ThreadedStructureLocalizer, RejectsBadLimits) {
   HeldCamera camera;
   SharedClock clock;
-  EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, clock, {7, 0.05, 0.02}),
+  EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, 1.0, clock, {7, 0.05, 0.02}),
                std::invalid_argument);
-  EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, clock, {8, -1.0, 0.02}),
+  EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, 1.0, clock, {8, -1.0, 0.02}),
                std::invalid_argument);
-  EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, clock, {8, 0.05, 0.02, 0.0}),
+  EXPECT_THROW(
+      ThreadedStructureLocalizer(world().localizer, camera, 1.0, clock, {8, 0.05, 0.02, 0.0}),
+      std::invalid_argument);
+  EXPECT_THROW(ThreadedStructureLocalizer(world().localizer, camera, 0.0, clock),
                std::invalid_argument);
 }
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mission/runtime/camera_health.hpp"
 #include "tests/mission/runtime/scripted_devices.hpp"
 
 namespace uvms::mission {
@@ -25,7 +26,12 @@ class NoLocalizer final : public StructureLocalizer {
     fix.failure = "no camera in this test";
     return Progress::kFailed;
   }
+  const drivers::Device& camera() const noexcept override { return camera_; }
   int poses = 0;
+
+ private:
+  ManualClock clock_;
+  CameraHealth camera_{1.0, clock_, [] { return -1.0; }};
 };
 
 struct Runtime : ::testing::Test {
