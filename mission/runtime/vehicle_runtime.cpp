@@ -26,7 +26,7 @@ CommandOutcome fromReason(std::string reason) {
 
 VehicleRuntime::VehicleRuntime(const RuntimeConfig& config, const VehicleDevices& devices,
                                StructureLocalizer& localizer)
-    : pipeline_(config, devices), localizer_(localizer), ft_(*devices.ft) {}
+    : pipeline_(config, devices, {&localizer.camera()}), localizer_(localizer), ft_(*devices.ft) {}
 
 void VehicleRuntime::controlTick(double now) noexcept {
   pipeline_.tick(now);

@@ -26,7 +26,8 @@ class VehicleRuntime final : public TaskInterface,
                              public HealthInterface {
  public:
   /// Loads every configuration file named by `config` (ConfigError /
-  /// ModelError naming the file). `devices` and `localizer` must outlive it.
+  /// ModelError naming the file). `devices` and `localizer` must outlive it;
+  /// the localizer's camera is watched by the health monitor (never latched).
   VehicleRuntime(const RuntimeConfig& config, const VehicleDevices& devices,
                  StructureLocalizer& localizer);
 

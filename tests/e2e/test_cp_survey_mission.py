@@ -282,7 +282,7 @@ def test_default_mission_log_holds_every_channel_at_its_rate(default_run):
     assert not any(m.latched or m.change == "latched" for m in health)
     assert {m.device for m in health if m.state == "ok"} >= {
         "eca", "bravo", "piston", "thrusters", "ft_sensor", "navigation",
-        "ins", "dvl", "pressure", "gps"}
+        "ins", "dvl", "pressure", "gps", "camera"}
     # The watched-only sensors stayed ok too: none reported a fault.
     assert not any(m.state == "fault" for m in health), [
         (m.device, m.reason) for m in health if m.state == "fault"]
