@@ -394,6 +394,12 @@ void TelemetryPublisher::flush() {
   flushed_.wait(lock, [&] { return flush_completed_ >= ticket; });
 }
 
+void TelemetryPublisher::awaitRoom() {
+  if (2 * queue_.sizeApprox() > queue_.capacity()) {
+    flush();
+  }
+}
+
 void TelemetryPublisher::stop() {
   accepting_.store(false, std::memory_order_relaxed);
   if (worker_mode_ == TelemetryWorker::kThread) {

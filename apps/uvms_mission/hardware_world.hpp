@@ -52,6 +52,7 @@ class HardwareWorld final : public MissionWorld {
   const drivers::CpMeterDevice& cpMeter() noexcept override { return *hw_.cp_meter; }
   const Clock& clock() const noexcept override { return clock_; }
   mission::LoopDriver& loopDriver() noexcept override { return driver_; }
+  bool timeIsVirtual() const noexcept override { return false; }
   const std::vector<drivers::sim::MagnetEvent>* magnetEvents() const noexcept override {
     return nullptr;
   }

@@ -348,7 +348,10 @@ int run(int argc, char** argv) {
                                      runtime.controlPeriod(), progress);
   tree->addObserver(monitor);
   uvms::apps::MissionRecorder recorder(runtime, mission_progress, telemetry, monitor, publisher,
-                                       world->magnetEvents(), world->trueCpPotential());
+                                       world->magnetEvents(),
+                                       world->timeIsVirtual() ? uvms::apps::LogPace::kWaitForTheLog
+                                                              : uvms::apps::LogPace::kNeverWait,
+                                       world->trueCpPotential());
   if (progress != nullptr) {
     *progress << "uvms_mission: " << world_description << ", tree " << options.tree_path
               << "\nlog: " << log_path << std::endl;

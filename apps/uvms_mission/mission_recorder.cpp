@@ -10,12 +10,13 @@ MissionRecorder::MissionRecorder(const mission::VehicleRuntime& runtime,
                                  MissionTelemetry& telemetry, MissionMonitor& monitor,
                                  TelemetryPublisher& publisher,
                                  const std::vector<drivers::sim::MagnetEvent>* magnet_events,
-                                 std::function<double()> true_cp_potential)
+                                 LogPace pace, std::function<double()> true_cp_potential)
     : runtime_(runtime),
       progress_(progress),
       telemetry_(telemetry),
       monitor_(monitor),
       publisher_(publisher),
+      pace_(pace),
       magnet_events_(magnet_events),
       true_cp_potential_(std::move(true_cp_potential)) {}
 
@@ -42,6 +43,9 @@ void MissionRecorder::afterControlTick(double now) {
     }
   }
   flushEvents();
+  if (pace_ == LogPace::kWaitForTheLog) {
+    publisher_.awaitRoom();
+  }
 }
 
 void MissionRecorder::afterTreeTick(double now) {

@@ -19,17 +19,24 @@
 
 namespace uvms::apps {
 
+/// Whether the loop may wait for the mission log: on the simulator, whose
+/// time is virtual, it waits rather than drop a sample; on the vehicle the
+/// control tick never waits, and a full queue drops and counts.
+enum class LogPace { kNeverWait, kWaitForTheLog };
+
 /// The loop observer of uvms_mission.
 class MissionRecorder final : public mission::LoopObserver {
  public:
   /// `magnet_events` is the simulator's event list (null on the vehicle);
-  /// `true_cp_potential` the simulated field under the probe's tip now [V]
-  /// (empty on the vehicle), for the monitor's record of each CP reading.
-  /// Everything must outlive the recorder.
+  /// `pace` whether the loop may wait for the log after each control tick
+  /// (MissionWorld::timeIsVirtual); `true_cp_potential` the simulated field
+  /// under the probe's tip now [V] (empty on the vehicle), for the
+  /// monitor's record of each CP reading. Everything must outlive the
+  /// recorder.
   MissionRecorder(const mission::VehicleRuntime& runtime, const mission::MissionProgress& progress,
                   MissionTelemetry& telemetry, MissionMonitor& monitor,
                   TelemetryPublisher& publisher,
-                  const std::vector<drivers::sim::MagnetEvent>* magnet_events,
+                  const std::vector<drivers::sim::MagnetEvent>* magnet_events, LogPace pace,
                   std::function<double()> true_cp_potential = {});
 
   void afterControlTick(double now) override;
@@ -50,6 +57,7 @@ class MissionRecorder final : public mission::LoopObserver {
   MissionTelemetry& telemetry_;
   MissionMonitor& monitor_;
   TelemetryPublisher& publisher_;
+  const LogPace pace_;
   const std::vector<drivers::sim::MagnetEvent>* magnet_events_;
   std::function<double()> true_cp_potential_;
   std::size_t magnet_events_seen_ = 0;

@@ -36,6 +36,9 @@ class MissionWorld {
   /// The mission clock (the tree's and the loop's).
   virtual const Clock& clock() const noexcept = 0;
   virtual mission::LoopDriver& loopDriver() noexcept = 0;
+  /// Whether the world's time is virtual (the simulator's lock-step): the
+  /// loop may then wait for the log between ticks (LogPace).
+  virtual bool timeIsVirtual() const noexcept = 0;
 
   /// Ground truth for the monitor's records, where the world has it: the
   /// magnet's events (null) and the CP field under the probe's tip (empty).

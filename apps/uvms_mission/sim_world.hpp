@@ -47,6 +47,7 @@ class SimWorld final : public MissionWorld {
   const drivers::CpMeterDevice& cpMeter() noexcept override { return sim_.cpMeter(); }
   const Clock& clock() const noexcept override { return sim_.clock(); }
   mission::LoopDriver& loopDriver() noexcept override { return driver_; }
+  bool timeIsVirtual() const noexcept override { return true; }
   const std::vector<drivers::sim::MagnetEvent>* magnetEvents() const noexcept override {
     return &sim_.magnetEvents();
   }

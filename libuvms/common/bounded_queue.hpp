@@ -34,6 +34,14 @@ class BoundedQueue {
   BoundedQueue& operator=(const BoundedQueue&) = delete;
 
   std::size_t capacity() const noexcept { return mask_ + 1; }
+  /// How many values are queued, as of a moment during the call (the
+  /// producers and the consumer may move on at once): for pacing, not for
+  /// deciding whether a push will succeed.
+  std::size_t sizeApprox() const noexcept {
+    const std::size_t dequeued = dequeue_pos_.load(std::memory_order_relaxed);
+    const std::size_t enqueued = enqueue_pos_.load(std::memory_order_relaxed);
+    return enqueued > dequeued ? enqueued - dequeued : 0;
+  }
 
   /// Copies `value` in; false when the queue is full (nothing is waited for).
   bool tryPush(const T& value) noexcept {

@@ -213,6 +213,23 @@ TEST_F(TelemetryPublisherTest, AFullQueueDropsAndCountsWithoutWaiting) {
   EXPECT_EQ(events[8].timestamp, 20000000);
 }
 
+// A producer whose time is virtual waits for the worker instead of dropping:
+// publishing three times the queue's capacity with awaitRoom() between the
+// samples keeps every one, whatever the worker's pace.
+TEST_F(TelemetryPublisherTest, AwaitingRoomKeepsEverySampleThatWouldHaveBeenDropped) {
+  config_.queue_capacity = 8;
+  TelemetryPublisher publisher(config_);
+  int queued = 0;
+  for (int i = 0; i < 24; ++i) {
+    queued += publisher.publishBtEvent(i, "root", "IDLE", "RUNNING") == PublishStatus::kQueued;
+    publisher.awaitRoom();
+  }
+  EXPECT_EQ(queued, 24);
+  EXPECT_EQ(publisher.stats().dropped, 0u);
+  publisher.stop();
+  EXPECT_EQ(readLog(config_.log_path).size(), 24u);
+}
+
 // The producer side of every channel, on the accepted, not-due and dropped
 // paths, touches no heap.
 TEST_F(TelemetryPublisherTest, PublishingAllocatesNothing) {

@@ -21,13 +21,16 @@ TEST(BoundedQueue, RejectsCapacitiesThatAreNotPowersOfTwo) {
 
 TEST(BoundedQueue, IsFirstInFirstOutAndRefusesWhenFull) {
   BoundedQueue<int> queue(4);
+  EXPECT_EQ(queue.sizeApprox(), 0u);
   for (int i = 0; i < 4; ++i) {
     EXPECT_TRUE(queue.tryPush(i));
   }
+  EXPECT_EQ(queue.sizeApprox(), 4u);
   EXPECT_FALSE(queue.tryPush(99));
   int value = -1;
   EXPECT_TRUE(queue.tryPop(value));
   EXPECT_EQ(value, 0);
+  EXPECT_EQ(queue.sizeApprox(), 3u);
   // One slot is free again, and it is reused after the wrap-around.
   EXPECT_TRUE(queue.tryPush(4));
   EXPECT_FALSE(queue.tryPush(5));
