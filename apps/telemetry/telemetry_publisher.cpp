@@ -395,9 +395,18 @@ void TelemetryPublisher::flush() {
 }
 
 void TelemetryPublisher::awaitRoom() {
-  if (2 * queue_.sizeApprox() > queue_.capacity()) {
-    flush();
+  const auto roomy = [this] { return 2 * queue_.sizeApprox() <= queue_.capacity(); };
+  if (roomy()) {
+    return;
   }
+  if (worker_mode_ == TelemetryWorker::kManual) {
+    processPending();
+    return;
+  }
+  // The worker notifies flushed_ after every pass (at least every
+  // kLongestWorkerWait), whether or not a flush was asked for.
+  std::unique_lock<std::mutex> lock(mutex_);
+  flushed_.wait(lock, [&] { return stop_requested_ || roomy(); });
 }
 
 void TelemetryPublisher::stop() {

@@ -107,11 +107,12 @@ class TelemetryPublisher {
   /// Waits until everything queued before the call is written and the log
   /// flushed and synced. Never call it from the control tick.
   void flush();
-  /// Waits, when the queue is more than half full, for the worker to write
-  /// it (flush()): a producer whose time is virtual (the simulator's
-  /// lock-step loop, many times faster than real time) keeps every sample
-  /// when the disk stalls the worker, instead of dropping it. Never call it
-  /// from the vehicle's control tick.
+  /// Waits, when the queue is more than half full, until the worker has
+  /// drained it to half (manual mode: drains it here): a producer whose time
+  /// is virtual (the simulator's lock-step loop, many times faster than real
+  /// time) keeps every sample when the disk stalls the worker, instead of
+  /// dropping it. Asks for no extra flush or sync: a stalled disk is not
+  /// made to sync more often. Never call it from the vehicle's control tick.
   void awaitRoom();
   /// Writes everything queued, flushes and closes the log, ends the worker.
   /// Later publish calls return kStopped. Idempotent.
