@@ -29,18 +29,6 @@ constexpr double kPistonReleasedMargin = 0.004;
 /// released already.
 constexpr double kMagnetReleaseGap = 0.005;
 
-/// The devices whose faults latch: all but the CP meter; the monitor numbers
-/// them first, so that indexOf's indices are the monitor's.
-std::vector<const drivers::Device*> latching(const VehicleDevices& devices) {
-  std::vector<const drivers::Device*> latching;
-  for (const drivers::Device* device : devices.all()) {
-    if (device != devices.cp_meter) {
-      latching.push_back(device);
-    }
-  }
-  return latching;
-}
-
 std::vector<const drivers::Device*> watchedOnly(
     const VehicleDevices& devices, const std::vector<const drivers::Device*>& also_watched) {
   std::vector<const drivers::Device*> watched = devices.watchedOnly();
@@ -48,8 +36,10 @@ std::vector<const drivers::Device*> watchedOnly(
   return watched;
 }
 
+/// The monitor's index of a latching device: the monitor numbers
+/// VehicleDevices::latching() first.
 int indexOf(const VehicleDevices& devices, const drivers::Device* device) {
-  const std::vector<const drivers::Device*> monitored = latching(devices);
+  const std::vector<const drivers::Device*> monitored = devices.latching();
   for (std::size_t i = 0; i < monitored.size(); ++i) {
     if (monitored[i] == device) {
       return static_cast<int>(i);
@@ -78,7 +68,7 @@ ControlPipeline::ControlPipeline(const RuntimeConfig& config, const VehicleDevic
       joint_control_(model_, config),
       vehicle_(config.vehicle_controller, config.thrusters),
       surge_acceleration_(config.contact_filter_cutoff),
-      health_(latching(devices), watchedOnly(devices, also_watched), kHealthEventCapacity),
+      health_(devices.latching(), watchedOnly(devices, also_watched), kHealthEventCapacity),
       state_(model_, vehicle_.thrusterCount()) {
   if (bridge_.thrusterCount() != vehicle_.thrusterCount()) {
     throw std::invalid_argument(

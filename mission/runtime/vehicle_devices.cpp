@@ -11,6 +11,16 @@ std::vector<drivers::Device*> VehicleDevices::all() const {
   return devices;
 }
 
+std::vector<const drivers::Device*> VehicleDevices::latching() const {
+  std::vector<const drivers::Device*> devices;
+  for (const drivers::Device* device : all()) {
+    if (device != cp_meter) {
+      devices.push_back(device);
+    }
+  }
+  return devices;
+}
+
 std::vector<const drivers::Device*> VehicleDevices::watchedOnly() const {
   std::vector<const drivers::Device*> devices;
   if (cp_meter != nullptr) {

@@ -32,6 +32,9 @@ struct VehicleDevices {
   /// Every device, for start/update/stop/health loops (built at
   /// construction time, never in the tick).
   std::vector<drivers::Device*> all() const;
+  /// The devices whose faults latch (hold the vehicle): all() but the CP
+  /// meter, in all()'s order.
+  std::vector<const drivers::Device*> latching() const;
   /// The devices watched and reported but never latched: the CP meter and
   /// the navigation's sensors (NavigationDevice::sensors).
   std::vector<const drivers::Device*> watchedOnly() const;
