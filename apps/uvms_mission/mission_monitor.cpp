@@ -304,10 +304,10 @@ void MissionMonitor::statusChanged(const bt::StatusChange& event) noexcept {
       emit(event.time, MissionEventKind::kContactDetected, "magnet contact detected");
     } else if (event.current == bt::Status::Failure &&
                event.node->path().find("/release_magnet/") != std::string::npos &&
-               event.node->childCount() == 0 && type != "MagnetAttached") {
+               event.node->kind() == bt::NodeKind::Action) {
       // An attempt to release the magnet failed (the piston's device not ok,
-      // or the piston not back in time): reported, never hidden. The
-      // MagnetAttached check failing is no attempt: nothing holds.
+      // or the piston not back in time): reported, never hidden. A
+      // condition failing (MagnetAttached: nothing holds) is no attempt.
       ++release_attempts_failed_;
       summary_.faults.push_back({"magnet_release",
                                  "attempt " + std::to_string(release_attempts_failed_) + ": " +

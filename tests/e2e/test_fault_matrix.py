@@ -84,7 +84,7 @@ def test_a_device_lost_in_a_phase_ends_safe(matrix, device, phase):
     if (device, phase) in fault_matrix.ENVELOPE:
         documented, why = fault_matrix.ENVELOPE[(device, phase)]
         failed = [name for name, (ok, _) in record["criteria"].items() if not ok]
-        assert set(failed) == set(documented), (
+        assert fault_matrix.in_envelope(record), (
             f"{device} lost at {record['cell']['start']} s in {phase}, a cell of the "
             f"documented envelope ({why}), broke {failed}, not exactly {list(documented)}:\n  "
             + "\n  ".join(fault_matrix.broken(record))
